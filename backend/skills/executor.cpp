@@ -28,11 +28,13 @@ class Run {
     failed_ = true;
     result_.outcome = why;
   }
-  void BeginStep(const std::string& name, const std::string& kind, const std::string& skill) {
+  void BeginStep(const std::string& name, const std::string& kind, const std::string& skill,
+                 const std::string& arm) {
     StepRecord s;
     s.name = name;
     s.kind = kind;
     s.skill = skill;
+    s.arm = arm;
     s.t_start = data_.time();
     result_.steps.push_back(s);
   }
@@ -128,7 +130,7 @@ bool Run::TickAndLog() {
 }
 
 bool Run::Native(const Instruction& in) {
-  BeginStep(in.label, "native", "");
+  BeginStep(in.label, "native", "", in.arm);
   const int a = in.kind == Instruction::Kind::kWait ? -1 : ArmIndex(in.arm);
   try {
     switch (in.kind) {
@@ -230,7 +232,7 @@ bool Run::Skill(const Instruction& in) {
     for (int i = 0; i < 6; ++i)
       ctrl.SetConstraint(i, sm.Constraint(static_cast<int>(si), i, i < 3 ? ctrl.y()[i] : y_start[i]));
     active_ctrl_ = &ctrl;
-    BeginStep(st.name, "skill", sm.name);
+    BeginStep(st.name, "skill", sm.name, in.arm);
     result_.steps.back().threshold = st.threshold;
     result_.steps.back().search_output = st.search_output;
     monitor.Enter(data_.time());

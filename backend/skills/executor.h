@@ -25,6 +25,7 @@ struct StepRecord {
   std::string name;                   // "movel grasp_box" or the skill state's id
   std::string kind;                   // "native" or "skill"
   std::string skill;                  // skill name for skill states
+  std::string arm;                    // "<robot>/<arm>" that executed the step
   double t_start = 0.0, t_end = 0.0;  // [s]
   std::string fired_by;               // why the step ended
   double signal = 0.0;                // the value that fired the transition (skill states)
