@@ -16,8 +16,9 @@ function(fc_module target dir)
 endfunction()
 
 fc_module(fc_control control PUBLIC fc_station)
+fc_module(fc_estimation estimation PUBLIC fc_control)
 fc_module(fc_sim sim PUBLIC fc_station fc_control mujoco::mujoco)
-fc_module(fc_skills skills PUBLIC fc_control fc_sim tinyxml2::tinyxml2)
+fc_module(fc_skills skills PUBLIC fc_control fc_estimation fc_sim tinyxml2::tinyxml2)
 fc_module(fc_service service PUBLIC fc_skills nlohmann_json::nlohmann_json PRIVATE Qt6::Gui)
 
 file(GLOB FC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -28,7 +29,7 @@ if(FC_CLI_SOURCES)
 endif()
 
 # STYLE.md 5: the core must not link Qt. Checked at configure time.
-foreach(core fc_station fc_control fc_sim fc_skills)
+foreach(core fc_station fc_control fc_estimation fc_sim fc_skills)
   get_target_property(libs ${core} LINK_LIBRARIES)
   get_target_property(ilibs ${core} INTERFACE_LINK_LIBRARIES)
   foreach(l IN LISTS libs ilibs)

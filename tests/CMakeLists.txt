@@ -19,6 +19,7 @@ endfunction()
 
 fc_add_test_suite(fc_station_tests station fc_station)
 fc_add_test_suite(fc_control_tests backend/control fc_control)
+fc_add_test_suite(fc_estimation_tests backend/estimation fc_estimation)
 fc_add_test_suite(fc_sim_tests backend/sim fc_sim)
 fc_add_test_suite(fc_skills_tests backend/skills fc_skills)
 fc_add_test_suite(fc_service_tests backend/service fc_service)
