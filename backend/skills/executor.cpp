@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kNativeForceLimit = 40.0;  // [N] safety stop during native moves
+constexpr int kMaxSkillTransitions = 1000;
 
 class Run {
  public:
@@ -216,9 +217,12 @@ bool Run::Skill(const Instruction& in) {
   KinematicChain chain_prev;
   bool first = true;
   StateMonitor monitor;
+  monitor.Start();
   bool ok = true;
-  for (size_t si = 0; si < sm.states.size() && ok; ++si) {
-    const GuardedMotionState& st = sm.states[si];
+  int si = 0;
+  int transitions = 0;
+  while (ok) {
+    const SkillState& st = sm.states[si];
     KinematicChain chain;
     chain.X_WO1 = ca.X_WB * st.X_RF1;
     chain.X_EF2 = st.X_ET;
@@ -230,12 +234,12 @@ bool Run::Skill(const Instruction& in) {
     chain_prev = chain;
     first = false;
     for (int i = 0; i < 6; ++i)
-      ctrl.SetConstraint(i, sm.Constraint(static_cast<int>(si), i, i < 3 ? ctrl.y()[i] : y_start[i]));
+      ctrl.SetConstraint(i, sm.Constraint(si, i, i < 3 ? ctrl.y()[i] : y_start[i]));
     active_ctrl_ = &ctrl;
     BeginStep(st.name, "skill", sm.name, in.arm);
     result_.steps.back().threshold = st.threshold;
     result_.steps.back().search_output = st.search_output;
-    monitor.Enter(data_.time());
+    monitor.Enter(data_.time(), ctrl.y().data());
     while (true) {
       const ArmMeasurement& m = data_.ReadArm(a);
       const FtMeasurement& f = data_.ReadFt(sensor);
@@ -245,14 +249,29 @@ bool Run::Skill(const Instruction& in) {
         ok = false;
         break;
       }
-      const TransitionCheck c =
-          monitor.Check(sm, static_cast<int>(si), data_.time(), ctrl.F_y().data(),
-                        data_.ReadFt(sensor).F_S_S.head<3>().norm());
+      MonitorInput mi;
+      mi.t = data_.time();
+      mi.F_y = ctrl.F_y().data();
+      mi.y = ctrl.y().data();
+      mi.f_norm = data_.ReadFt(sensor).F_S_S.head<3>().norm();
+      const TransitionCheck c = monitor.Check(sm, si, mi);
       if (c.result == TransitionCheck::Result::kStay) continue;
       EndStep(c.reason, c.signal);
-      if (c.result != TransitionCheck::Result::kNext) {
-        Fail("skill " + sm.name + ": " + c.reason);
-        ok = false;
+      if (c.result == TransitionCheck::Result::kNext) {
+        si = c.next_state;
+        if (++transitions > kMaxSkillTransitions) {
+          Fail("skill " + sm.name + ": more than " + std::to_string(kMaxSkillTransitions) +
+               " transitions (a recovery loop that never ends?)");
+          ok = false;
+        }
+      } else {
+        if (c.result != TransitionCheck::Result::kDone) {
+          Fail("skill " + sm.name + ": " + c.reason);
+          ok = false;
+        }
+        active_ctrl_ = nullptr;
+        data_.SetArmMode(a, ArmMode::kNative);
+        return ok;
       }
       break;
     }

@@ -137,7 +137,8 @@ Project LoadProject(const std::string& path_in) {
       in.sensor = e.String("sensor");
       if (S.FindSensor(in.sensor) == nullptr) e.Fail("@sensor", "unknown sensor '" + in.sensor + "'");
       in.skill_file = ResolvePath(e.String("file"), p.folder);
-      SkillSpec spec = LoadSkillSpec(in.skill_file);
+      auto sm = std::make_shared<StateMachine>(LoadSkillFile(in.skill_file));
+      if (sm->name.empty()) sm->name = fs::path(in.skill_file).stem().string();
       // Bindings replace the skill's frames and tools with the station's (thesis 6.4: the
       // engineering tool fills them from the station).
       for (const Element& b : e.Children("bind")) {
@@ -146,26 +147,14 @@ Project LoadProject(const std::string& path_in) {
         if (b.Has("frame") == b.Has("tool")) b.Fail("", "bind needs exactly one of frame= or tool=");
         if (b.Has("frame")) {
           CheckFrame(S, b, "to", to);
-          bool found = false;
-          for (SkillFrameSpec& f : spec.frames)
-            if (f.id == b.String("frame")) {
-              f.X_RF = FrameInRobotBase(S, in.arm, to);
-              found = true;
-            }
-          if (!found) b.Fail("@frame", "the skill has no frame '" + b.String("frame") + "'");
+          if (!sm->BindFrame(b.String("frame"), FrameInRobotBase(S, in.arm, to)))
+            b.Fail("@frame", "no state of the skill uses a frame '" + b.String("frame") + "'");
         } else {
           CheckTool(S, b, to, in.arm);
-          bool found = false;
-          for (ToolTransformSpec& t : spec.tools)
-            if (t.id == b.String("tool")) {
-              t.X_ET = S.FindTool(to)->X_ET;
-              found = true;
-            }
-          if (!found) b.Fail("@tool", "the skill has no tool '" + b.String("tool") + "'");
+          if (!sm->BindTool(b.String("tool"), S.FindTool(to)->X_ET))
+            b.Fail("@tool", "no state of the skill uses a tool '" + b.String("tool") + "'");
         }
       }
-      auto sm = std::make_shared<StateMachine>(GenerateStateMachine(spec));
-      sm->name = fs::path(in.skill_file).stem().string();
       in.skill = sm;
       in.label = "skill " + sm->name;
     }

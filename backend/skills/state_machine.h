@@ -1,75 +1,160 @@
 #pragma once
-// Guarded-motion state machines generated from a SkillSpecification (thesis 3.2, 6.3-6.4).
+// Skills as state machines (thesis 3.2 "Skill specification", 6.3-6.4).
 //
-// One state per Action: velocity control along the search direction, force control on the
-// constrained directions, position hold on the rest. A state's transition fires when the
-// force along the search direction crosses the threshold (sign matters: a negative
-// threshold fires when F <= threshold). Always on: a safety force limit and a per-state
-// timeout, both ending the skill with outcome "failed" and the reason.
+// Each state holds one kinematic chain (motion frame f1, tool f2) and a constraint per
+// output of the chain: position (hold where the state started, or go to a value), velocity,
+// or force (impedance (3.30)). Each state has ordered transitions; a transition carries a
+// condition (force/torque threshold on any output, position reached, distance travelled,
+// time in state, a counter, an estimator converged, and compound all/any) and may
+// increment counters. Always on: a safety force limit and a per-state timeout, both ending
+// the skill with outcome "failed" and the reason. Every fired transition reports why.
+//
+// Two sources generate machines: the thesis' SkillSpecification (one guarded motion per
+// Action, each state's force threshold leads to the next) and forcecell's <skill> format
+// (projects/FORMAT.md), which writes states and transitions out.
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
-#include "backend/skills/skill_spec.h"
 #include "backend/control/task_controllers.h"
+#include "backend/skills/skill_spec.h"
 
 namespace fc {
 
+// A scalar condition on the measurements of one state, or a compound of conditions.
+struct Condition {
+  enum class Kind { kForce, kPosition, kTravel, kTime, kCounter, kConverged, kAll, kAny };
+  Kind kind = Kind::kForce;
+  int output = 2;              // kForce, kPosition, kTravel: 0..5 = x y z rx ry rz
+  bool greater = true;         // true: fires when value >= threshold; false: <=
+  double threshold = 0.0;      // [N], [Nm], [m], [rad], [s] or a count
+  std::string name;            // kCounter: counter; kConverged: estimator
+  std::vector<Condition> children;  // kAll, kAny
+
+  // "F_z <= -3.00 N", "travel y >= 12.0 mm", "all(F_z <= -3.00 N, t >= 0.50 s)"
+  std::string Describe() const;
+  // Force conditions are debounced and armed (StateMachine::debounce_samples, arm_delay_s).
+  bool HasForce() const;
+};
+
+struct Transition {
+  std::string target;          // a state id, "done" (skill succeeded) or "fail"
+  Condition when;
+  std::vector<std::string> increments;  // counters incremented when it fires
+  std::string fail_reason;     // target "fail": why
+  int line = 0;
+};
+
+// The constraint of one output in a state.
+struct OutputSpec {
+  enum class Kind { kHold, kPosition, kVelocity, kForce };
+  Kind kind = Kind::kHold;     // kHold: position held where the state (skill) started
+  double value = 0.0;          // kPosition [m|rad], kVelocity [m/s|rad/s], kForce [N|Nm]
+  double M = 10.0, D = 200.0;  // kForce: impedance (3.30) [kg or kg m^2], [N s/m or N m s]
+  double v_max = 0.0;          // 0: safe default of the output kind
+  bool learn = false;          // kVelocity: learned search speed (thesis 4.3)
+};
+
+// Legacy view of a force-controlled output (thesis listing <Constraint>).
 struct ForceConstraintState {
-  int output = 2;          // 0..5: x y z rx ry rz in the motion frame
-  double F_ref = 0.0;      // [N] or [Nm]
+  int output = 2;
+  double F_ref = 0.0;
   double M = 10.0, D = 200.0;
 };
 
-struct GuardedMotionState {
-  std::string name;                      // the Action id
-  std::string motionframe;
-  std::string tool;
+struct SkillState {
+  std::string name;                      // state id
+  std::string motionframe;               // f1 id
+  std::string tool;                      // f2 id
   Isometry3 X_RF1 = Isometry3::Identity();  // motion frame in the robot base frame
   Isometry3 X_ET = Isometry3::Identity();   // tool on the flange
-  int search_output = 2;
-  double search_velocity = 0.0;          // [m/s] or [rad/s]
-  double threshold = 0.0;                // [N] or [Nm]
-  std::vector<ForceConstraintState> force_constraints;
+  std::array<OutputSpec, 6> outputs;
+  std::vector<Transition> transitions;
   double timeout_s = 10.0;
+  bool estimate_grasp = false;           // run the grasp-offset Kalman filter (thesis 4.3)
   int line = 0;
+
+  // The guarded-motion summary used by reports: the first velocity output and the first
+  // force threshold of the transitions (-1 / 0 when there is none).
+  int search_output = -1;
+  double search_velocity = 0.0;
+  double threshold = 0.0;
+  std::vector<ForceConstraintState> force_constraints;
+  void Summarize();
 };
+using GuardedMotionState = SkillState;
 
 struct StateMachine {
   std::string name;
   std::string source_file;
-  std::vector<GuardedMotionState> states;
+  std::string description;
+  std::vector<SkillState> states;        // states[0] is the initial state
   double force_limit = 40.0;             // [N] on |f|
-  int debounce_samples = 2;              // threshold must hold this many samples
-  double arm_delay_s = 0.04;             // thresholds are armed this long after a state
-                                         // starts, so the transient of the previous
+  int debounce_samples = 2;              // force conditions must hold this many samples
+  double arm_delay_s = 0.04;             // force conditions are armed this long after a
+                                         // state starts, so the transient of the previous
                                          // transition's contact cannot fire the next one
 
-  // The constraint set of a state for output i, given the held positions y_hold.
+  int FindState(const std::string& id) const;  // -1 when unknown
+  // The controller of state `state` for output i, given the held position y_hold.
   ConstraintSpec6 Constraint(int state, int output, double y_hold) const;
+  // Replaces a frame or tool by id in every state (project bindings, thesis 6.4).
+  bool BindFrame(const std::string& id, const Isometry3& X_RF1);
+  bool BindTool(const std::string& id, const Isometry3& X_ET);
 };
 
+// One state per Action; each Action's threshold leads to the next, the last to "done".
 StateMachine GenerateStateMachine(const SkillSpec& spec);
 
-// Monitors the transition conditions of the current state.
-struct TransitionCheck {
-  enum class Result { kStay, kNext, kTimeout, kForceLimit } result = Result::kStay;
-  std::string reason;
-  double signal = 0.0;
+// forcecell's <skill> format (projects/FORMAT.md). Every problem is an InputError naming
+// file:line:field.
+StateMachine LoadStateMachineSkill(const std::string& path);
+StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& file_label);
+// A skill file of either kind (by its root element).
+StateMachine LoadSkillFile(const std::string& path);
+
+// What the monitor sees in one sample: only what the robot interface and the controller
+// give (thesis 2.2), never simulator truth.
+struct MonitorInput {
+  double t = 0.0;
+  const double* F_y = nullptr;           // forces along the outputs
+  const double* y = nullptr;             // outputs (nullptr: position conditions are false)
+  double f_norm = 0.0;                   // magnitude of the measured contact force
+  std::map<std::string, bool> converged; // estimator states
 };
+
+struct TransitionCheck {
+  enum class Result { kStay, kNext, kDone, kFail, kTimeout, kForceLimit } result = Result::kStay;
+  int next_state = -1;                   // kNext
+  int transition = -1;                   // index of the fired transition
+  std::string reason;                    // why it fired, with the values
+  double signal = 0.0;                   // the (first) value that fired it
+};
+
 class StateMonitor {
  public:
-  void Enter(double t) {
-    t_enter_ = t;
-    count_ = 0;
-  }
-  // F_y: forces along the outputs; f_norm: magnitude of the contact force.
+  // Starts a skill: counters cleared.
+  void Start() { counters_.clear(); }
+  // Enters a state at time t with outputs y (nullptr: unknown).
+  void Enter(double t, const double* y = nullptr);
+  TransitionCheck Check(const StateMachine& sm, int state, const MonitorInput& in);
+  // Legacy form: forces only.
   TransitionCheck Check(const StateMachine& sm, int state, double t, const double* F_y,
                         double f_norm);
+  int counter(const std::string& name) const;
+  double time_in_state(double t) const { return t - t_enter_; }
 
  private:
+  bool Eval(const StateMachine& sm, const Condition& c, const MonitorInput& in, bool armed,
+            double* signal) const;
+
   double t_enter_ = 0.0;
-  int count_ = 0;
+  std::array<double, 6> y_enter_{};
+  bool y_enter_known_ = false;
+  std::vector<int> debounce_;            // per transition of the current state
+  std::map<std::string, int> counters_;
 };
 
 }  // namespace fc

@@ -21,11 +21,14 @@ TEST(StateMachineTest, OneGuardedMotionPerAction) {
   EXPECT_EQ(sm.states[1].search_output, 1);
   EXPECT_EQ(sm.states[2].search_output, 0);
   EXPECT_DOUBLE_EQ(sm.states[2].threshold, -6.0);
-  ASSERT_EQ(sm.states[2].force_constraints.size(), 2u);
-  EXPECT_EQ(sm.states[2].force_constraints[1].output, 1);
-  EXPECT_DOUBLE_EQ(sm.states[2].force_constraints[1].F_ref, 3.0);
-  EXPECT_DOUBLE_EQ(sm.states[2].force_constraints[1].M, 20.0);   // 0.02 N s^2/mm
-  EXPECT_DOUBLE_EQ(sm.states[2].force_constraints[1].D, 600.0);  // 0.6 N s/mm
+  ASSERT_EQ(sm.states[2].force_constraints.size(), 2u);  // in output order: y, z
+  EXPECT_EQ(sm.states[2].force_constraints[0].output, 1);
+  EXPECT_DOUBLE_EQ(sm.states[2].force_constraints[0].F_ref, 3.0);
+  EXPECT_DOUBLE_EQ(sm.states[2].force_constraints[0].M, 20.0);   // 0.02 N s^2/mm
+  EXPECT_DOUBLE_EQ(sm.states[2].force_constraints[0].D, 600.0);  // 0.6 N s/mm
+  // transitions: each threshold leads to the next state, the last one ends the skill
+  EXPECT_EQ(sm.states[0].transitions.at(0).target, "y-search");
+  EXPECT_EQ(sm.states[2].transitions.at(0).target, "done");
   EXPECT_NEAR(sm.states[0].X_RF1.translation().x(), 0.490, 1e-12);
   EXPECT_NEAR(sm.states[0].X_ET.translation().z(), 0.087, 1e-12);
 }
@@ -63,7 +66,9 @@ TEST(StateMachineTest, PositiveThresholdFiresAtOrAboveAfterDebounce) {
   const TransitionCheck c = Feed(&m, sm, 0, 0.108, 2, 3.2);
   EXPECT_EQ(c.result, TransitionCheck::Result::kNext);
   EXPECT_DOUBLE_EQ(c.signal, 3.2);
-  EXPECT_NE(c.reason.find("F_z = 3.20 >= 3.00"), std::string::npos) << c.reason;
+  EXPECT_EQ(c.next_state, 1);
+  EXPECT_NE(c.reason.find("F_z >= 3.00 N"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("value 3.20 N"), std::string::npos) << c.reason;
 }
 
 TEST(StateMachineTest, NegativeThresholdFiresOnlyBelow) {
@@ -74,7 +79,8 @@ TEST(StateMachineTest, NegativeThresholdFiresOnlyBelow) {
   for (int k = 0; k < 5; ++k)
     EXPECT_EQ(Feed(&m, sm, 2, 0.1 + 0.004 * k, 0, 10.0).result, TransitionCheck::Result::kStay);
   Feed(&m, sm, 2, 0.2, 0, -6.5);
-  EXPECT_EQ(Feed(&m, sm, 2, 0.204, 0, -6.5).result, TransitionCheck::Result::kNext);
+  // the last state's threshold ends the skill
+  EXPECT_EQ(Feed(&m, sm, 2, 0.204, 0, -6.5).result, TransitionCheck::Result::kDone);
 }
 
 TEST(StateMachineTest, ThresholdIsArmedOnlyAfterTheArmingDelay) {
