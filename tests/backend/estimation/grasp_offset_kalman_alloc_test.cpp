@@ -1,0 +1,57 @@
+// The Kalman sample (Predict + Update) allocates nothing. malloc is wrapped for this test
+// executable (glibc: __libc_malloc is the real allocator), as in the iTaSC allocation test.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "backend/estimation/grasp_offset_kalman.h"
+#include "backend/estimation/search_learning.h"
+
+extern "C" void* __libc_malloc(size_t size);
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+extern "C" void* malloc(size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
+  return __libc_malloc(size);
+}
+
+namespace fc {
+namespace {
+
+TEST(EstimationAllocationTest, KalmanSampleAndSearchScheduleDoNotAllocate) {
+  GraspOffsetKalman kf;
+  SearchLearning learning;
+  for (int i = 0; i < 6; ++i) learning.Record("skill/search", 0.05 + 1e-4 * i);
+  const SearchSchedule schedule = learning.Schedule("skill/search", 0.01);
+
+  // The wrapper itself must see allocations, or the test could not fail.
+  g_allocations = 0;
+  g_counting = true;
+  void* probe = std::malloc(64);
+  g_counting = false;
+  std::free(probe);
+  ASSERT_EQ(g_allocations.load(), 1);
+
+  g_allocations = 0;
+  g_counting = true;
+  double v = 0.0;
+  for (int i = 0; i < 1000; ++i) {
+    const double psi_dot = 0.3;
+    kf.Predict();
+    kf.Update(psi_dot, GraspOffsetKalman::O2Velocity(psi_dot, Eigen::Vector2d(0.02, -0.01)));
+    v += schedule.SearchSpeedAt(1e-4 * i);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(kf.converged());
+  EXPECT_GT(v, 0.0);
+}
+
+}  // namespace
+}  // namespace fc
