@@ -26,6 +26,10 @@ ShapeSpec ParseShape(const Element& e) {
     e.AllowAttributes({"radius", "length", "xyz", "rpy_deg", "rgba"});
     s.kind = ShapeSpec::Kind::kCylinder;
     s.size = {e.Number("radius"), e.Number("length"), 0.0};
+  } else if (kind == "capsule") {
+    e.AllowAttributes({"radius", "length", "xyz", "rpy_deg", "rgba"});
+    s.kind = ShapeSpec::Kind::kCapsule;
+    s.size = {e.Number("radius"), e.Number("length"), 0.0};
   } else {
     e.AllowAttributes({"radius", "xyz", "rpy_deg", "rgba"});
     s.kind = ShapeSpec::Kind::kSphere;
@@ -39,10 +43,27 @@ ShapeSpec ParseShape(const Element& e) {
 
 std::vector<ShapeSpec> ParseShapes(const Element& e) {
   std::vector<ShapeSpec> shapes;
-  for (const char* k : {"box", "cylinder", "sphere"})
-    for (const Element& c : e.Children(k)) shapes.push_back(ParseShape(c));
-  if (shapes.empty()) e.Fail("", "needs at least one <box>, <cylinder> or <sphere>");
+  for (const Element& c : e.Children()) {
+    const std::string k = c.Name();
+    if (k == "box" || k == "cylinder" || k == "sphere" || k == "capsule")
+      shapes.push_back(ParseShape(c));
+  }
+  if (shapes.empty()) e.Fail("", "needs at least one <box>, <cylinder>, <sphere> or <capsule>");
   return shapes;
+}
+
+PoseUncertaintySpec ParseUncertainty(const Element& e) {
+  PoseUncertaintySpec u;
+  const std::vector<Element> list = e.Children("uncertainty");
+  if (list.size() > 1) list[1].Fail("", "only one <uncertainty> per body");
+  for (const Element& x : list) {
+    x.AllowAttributes({"xyz", "rpy_deg"});
+    u.xyz = x.Vec3("xyz", Vector3::Zero());
+    u.rpy = x.Vec3("rpy_deg", Vector3::Zero()) * (M_PI / 180.0);
+    if ((u.xyz.array() < 0).any()) x.Fail("@xyz", "half-ranges must be >= 0");
+    if ((u.rpy.array() < 0).any()) x.Fail("@rpy_deg", "half-ranges must be >= 0");
+  }
+  return u;
 }
 
 }  // namespace
@@ -127,7 +148,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
   }
   for (const Element& e : root.Children("fixture")) {
     e.AllowAttributes({"name", "mount", "material", "xyz", "rpy_deg"});
-    e.AllowChildren({"box", "cylinder", "sphere"});
+    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "latch", "uncertainty"});
     FixtureSpec f;
     f.name = e.String("name");
     unique(e, f.name);
@@ -135,12 +156,39 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     f.material = e.String("material");
     f.X_MF = e.Pose();
     f.shapes = ParseShapes(e);
+    f.uncertainty = ParseUncertainty(e);
+    for (const Element& l : e.Children("latch")) {
+      l.AllowAttributes({"name", "xyz", "rpy_deg", "axis", "stiffness", "damping", "preload",
+                         "travel", "mass"});
+      l.AllowChildren({"box", "cylinder", "sphere", "capsule"});
+      LatchSpec L;
+      L.name = l.String("name");
+      for (const LatchSpec& o : f.latches)
+        if (o.name == L.name) l.Fail("@name", "duplicate latch name '" + L.name + "'");
+      L.X_FL = l.Pose();
+      const Vector3 axis = l.Vec3("axis", L.axis);
+      if (axis.norm() < 1e-9) l.Fail("@axis", "must not be zero");
+      L.axis = axis.normalized();
+      L.stiffness = l.Number("stiffness", L.stiffness);
+      L.damping = l.Number("damping", L.damping);
+      L.preload = l.Number("preload", L.preload);
+      L.travel = l.Number("travel", L.travel);
+      L.mass = l.Number("mass", L.mass);
+      if (!(L.stiffness > 0)) l.Fail("@stiffness", "must be > 0 N/m");
+      if (L.damping < 0) l.Fail("@damping", "must be >= 0");
+      if (L.preload < 0) l.Fail("@preload", "must be >= 0 N");
+      if (!(L.travel > 0)) l.Fail("@travel", "must be > 0 m");
+      if (!(L.mass > 0)) l.Fail("@mass", "must be > 0 kg");
+      L.shapes = ParseShapes(l);
+      L.line = l.line();
+      f.latches.push_back(L);
+    }
     f.line = e.line();
     spec.fixtures.push_back(f);
   }
   for (const Element& e : root.Children("part")) {
     e.AllowAttributes({"name", "mass", "material", "xyz", "rpy_deg"});
-    e.AllowChildren({"box", "cylinder", "sphere", "uncertainty"});
+    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "uncertainty"});
     PartSpec p;
     p.name = e.String("name");
     unique(e, p.name);
@@ -149,11 +197,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     p.material = e.String("material");
     p.X_WP = e.Pose();
     p.shapes = ParseShapes(e);
-    for (const Element& u : e.Children("uncertainty")) {
-      u.AllowAttributes({"xyz", "rpy_deg"});
-      p.uncertainty.xyz = u.Vec3("xyz", Vector3::Zero());
-      p.uncertainty.rpy = u.Vec3("rpy_deg", Vector3::Zero()) * (M_PI / 180.0);
-    }
+    p.uncertainty = ParseUncertainty(e);
     p.line = e.line();
     spec.parts.push_back(p);
   }
@@ -205,6 +249,10 @@ std::string WriteStationSpec(const StationSpec& spec) {
         case ShapeSpec::Kind::kSphere:
           s << "<sphere radius=\"" << FormatNumber(g.size.x()) << "\"";
           break;
+        case ShapeSpec::Kind::kCapsule:
+          s << "<capsule radius=\"" << FormatNumber(g.size.x()) << "\" length=\""
+            << FormatNumber(g.size.y()) << "\"";
+          break;
       }
       s << " " << FormatPoseAttributes(g.X_BG) << " rgba=\"" << g.rgba << "\"/>\n";
     }
@@ -234,6 +282,18 @@ std::string WriteStationSpec(const StationSpec& spec) {
     s << "  <fixture name=\"" << f.name << "\" mount=\"" << f.mount << "\" material=\""
       << f.material << "\" " << FormatPoseAttributes(f.X_MF) << ">\n";
     shapes(f.shapes);
+    for (const LatchSpec& L : f.latches) {
+      s << "    <latch name=\"" << L.name << "\" " << FormatPoseAttributes(L.X_FL) << " axis=\""
+        << FormatVector(L.axis) << "\" stiffness=\"" << FormatNumber(L.stiffness)
+        << "\" damping=\"" << FormatNumber(L.damping) << "\" preload=\""
+        << FormatNumber(L.preload) << "\" travel=\"" << FormatNumber(L.travel) << "\" mass=\""
+        << FormatNumber(L.mass) << "\">\n";
+      shapes(L.shapes);
+      s << "    </latch>\n";
+    }
+    if (f.uncertainty.Any())
+      s << "    <uncertainty xyz=\"" << FormatVector(f.uncertainty.xyz) << "\" rpy_deg=\""
+        << FormatVector(f.uncertainty.rpy * (180.0 / M_PI)) << "\"/>\n";
     s << "  </fixture>\n";
   }
   for (const PartSpec& p : spec.parts) {

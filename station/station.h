@@ -31,9 +31,10 @@ struct MaterialSpec {
 
 // A primitive shape of a part or fixture, in the body's frame.
 struct ShapeSpec {
-  enum class Kind { kBox, kCylinder, kSphere };
+  enum class Kind { kBox, kCylinder, kSphere, kCapsule };
   Kind kind = Kind::kBox;
-  Vector3 size = Vector3::Zero();  // box: full extents; cylinder: (radius, length); sphere: r
+  Vector3 size = Vector3::Zero();  // box: full extents; cylinder, capsule: (radius, length of
+                                   // the straight part, along z); sphere: r
   Isometry3 X_BG = Isometry3::Identity();
   std::string rgba = "0.6 0.6 0.6 1";
 };
@@ -59,19 +60,39 @@ struct SensorSpec {
   bool IsWrist() const { return mount != "world"; }
 };
 
+// Seeded variation of a part's or fixture's pose: uniform in [-a, a] per axis, applied in
+// the body's own frame.
+struct PoseUncertaintySpec {
+  Vector3 xyz = Vector3::Zero();            // [m]
+  Vector3 rpy = Vector3::Zero();            // [rad]
+  bool Any() const { return !xyz.isZero() || !rpy.isZero(); }
+};
+
+// A compliant snap latch of a fixture: a small body on a spring-loaded slide joint (a
+// plastic lip that flexes). It rests preloaded against its stop at q = 0 and yields along
+// -axis by up to `travel`; the spring pushes it back along +axis.
+struct LatchSpec {
+  std::string name;
+  Isometry3 X_FL = Isometry3::Identity();   // latch frame in the fixture frame
+  Vector3 axis = Vector3::UnitX();          // unit, in the latch frame
+  double stiffness = 5000.0;                // [N/m]
+  double damping = 5.0;                     // [N s/m]
+  double preload = 1.0;                     // [N] against the stop
+  double travel = 0.002;                    // [m]
+  double mass = 0.002;                      // [kg]
+  std::vector<ShapeSpec> shapes;
+  int line = 0;
+};
+
 struct FixtureSpec {
   std::string name;
   std::string mount = "world";              // "world" or a sensor name
   Isometry3 X_MF = Isometry3::Identity();   // fixture frame in the mount frame
   std::string material;
   std::vector<ShapeSpec> shapes;
+  std::vector<LatchSpec> latches;
+  PoseUncertaintySpec uncertainty;          // e.g. a box clamped in a fixture, not exactly
   int line = 0;
-};
-
-// Seeded variation of a part's initial pose: uniform in [-a, a] per axis.
-struct PoseUncertaintySpec {
-  Vector3 xyz = Vector3::Zero();            // [m]
-  Vector3 rpy = Vector3::Zero();            // [rad]
 };
 
 struct PartSpec {

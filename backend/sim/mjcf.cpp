@@ -50,6 +50,9 @@ std::string ShapeGeom(const ShapeSpec& s, const std::string& name, const std::st
     case ShapeSpec::Kind::kSphere:
       g << "type=\"sphere\" size=\"" << Num(s.size.x()) << "\" ";
       break;
+    case ShapeSpec::Kind::kCapsule:
+      g << "type=\"capsule\" size=\"" << Num(s.size.x()) << " " << Num(s.size.y() / 2) << "\" ";
+      break;
   }
   g << PoseAttr(s.X_BG) << " rgba=\"" << s.rgba << "\" " << extra << "/>\n";
   return g.str();
@@ -85,6 +88,8 @@ double ShapeVolume(const ShapeSpec& s) {
       return M_PI * s.size.x() * s.size.x() * s.size.y();
     case ShapeSpec::Kind::kSphere:
       return 4.0 / 3.0 * M_PI * std::pow(s.size.x(), 3);
+    case ShapeSpec::Kind::kCapsule:
+      return M_PI * s.size.x() * s.size.x() * (s.size.y() + 4.0 / 3.0 * s.size.x());
   }
   return 0.0;
 }
@@ -238,6 +243,23 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
       x << indent << "  "
         << ShapeGeom(s, "fixture/" + f.name + "/g" + std::to_string(k++),
                      std::string(kEnvCollision) + " " + ContactAttr(m, dt));
+    // Snap latches: spring-loaded slides resting preloaded against their stop at q = 0.
+    for (const LatchSpec& L : f.latches) {
+      const std::string name = "fixture/" + f.name + "/latch/" + L.name;
+      x << indent << "  <body name=\"" << name << "\" " << PoseAttr(L.X_FL) << ">\n"
+        << indent << "    <inertial pos=\"0 0 0\" mass=\"" << Num(L.mass)
+        << "\" diaginertia=\"1e-7 1e-7 1e-7\"/>\n"
+        << indent << "    <joint name=\"" << name << "\" type=\"slide\" axis=\"" << Vec(L.axis)
+        << "\" stiffness=\"" << Num(L.stiffness) << "\" springref=\""
+        << Num(L.preload / L.stiffness) << "\" damping=\"" << Num(L.damping)
+        << "\" limited=\"true\" range=\"" << Num(-L.travel) << " 0\" armature=\"1e-4\"/>\n";
+      int g = 0;
+      for (const ShapeSpec& s : L.shapes)
+        x << indent << "    "
+          << ShapeGeom(s, name + "/g" + std::to_string(g++),
+                       std::string(kEnvCollision) + " mass=\"0\" " + ContactAttr(m, dt));
+      x << indent << "  </body>\n";
+    }
     x << indent << "</body>\n";
   };
 

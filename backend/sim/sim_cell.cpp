@@ -272,6 +272,28 @@ void SimCellData::SetPartPose(const std::string& part, const Isometry3& X_WP) {
   mj_forward(m, d_.get());
 }
 
+void SimCellData::OffsetFixture(const std::string& fixture, const Isometry3& X_FFd) {
+  FC_DEMAND(!started_);
+  mjModel* m = m_.get();
+  const int b = mj_name2id(m, mjOBJ_BODY, ("fixture/" + fixture).c_str());
+  if (b < 0) throw InputError("", 0, "fixture", "no fixture named '" + fixture + "'");
+  // body_pos/body_quat are the body's pose in its parent (MuJoCo quaternions are w x y z).
+  Isometry3 X_PF = Isometry3::Identity();
+  X_PF.translation() = Vector3(m->body_pos[3 * b], m->body_pos[3 * b + 1], m->body_pos[3 * b + 2]);
+  X_PF.linear() = Quaternion(m->body_quat[4 * b], m->body_quat[4 * b + 1], m->body_quat[4 * b + 2],
+                             m->body_quat[4 * b + 3])
+                      .normalized()
+                      .toRotationMatrix();
+  const Isometry3 X = X_PF * X_FFd;
+  const Quaternion q(X.linear());
+  for (int i = 0; i < 3; ++i) m->body_pos[3 * b + i] = X.translation()[i];
+  m->body_quat[4 * b] = q.w();
+  m->body_quat[4 * b + 1] = q.x();
+  m->body_quat[4 * b + 2] = q.y();
+  m->body_quat[4 * b + 3] = q.z();
+  mj_forward(m, d_.get());
+}
+
 void SimCellData::UpdateGravityFeedforward() {
   // The robot controller's own dynamic model compensates gravity (as the IRC5 does); it
   // uses the nominal robot model and the joint positions (the encoder resolution is far

@@ -132,6 +132,8 @@ class SimCellData {
   double time() const { return time_; }
   // Places a part (before Start). X_WP is the truth, drawn by the caller from its uncertainty.
   void SetPartPose(const std::string& part, const Isometry3& X_WP);
+  // Before Start: moves a fixture by X_FFd in its own frame (the drawn pose uncertainty).
+  void OffsetFixture(const std::string& fixture, const Isometry3& X_FFd);
   // Lets the cell settle for options().settle_time, tares the F/T sensors, and sets t = 0.
   void Start();
   // Advances one interface sample (substeps_per_sample physics steps).

@@ -301,6 +301,15 @@ RunResult Run::Execute() {
     data_.SetPartPose(part.name, X);
     result_.initial_part_poses.emplace_back(part.name, X);
   }
+  // Fixtures with a pose uncertainty (e.g. a box clamped in a fixture) are drawn after the
+  // parts, from the same stream, so stations without them keep their part draws.
+  for (const FixtureSpec& f : p_.station.spec.fixtures) {
+    if (!o_.randomize_parts || !f.uncertainty.Any()) continue;
+    const PoseUncertaintySpec& un = f.uncertainty;
+    const Vector3 dp(u(part_rng) * un.xyz.x(), u(part_rng) * un.xyz.y(), u(part_rng) * un.xyz.z());
+    const Vector3 dr(u(part_rng) * un.rpy.x(), u(part_rng) * un.rpy.y(), u(part_rng) * un.rpy.z());
+    data_.OffsetFixture(f.name, XyzRpy(dp, dr));
+  }
   for (const Instruction& in : p_.program) {
     if (in.kind != Instruction::Kind::kWait) {
       log_arm_ = ArmIndex(in.arm);

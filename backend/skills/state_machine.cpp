@@ -222,10 +222,11 @@ int StateMonitor::counter(const std::string& name) const {
   return it == counters_.end() ? 0 : it->second;
 }
 
-bool StateMonitor::Eval(const StateMachine& sm, const Condition& c, const MonitorInput& in,
-                        bool armed, double* signal) const {
+bool StateMonitor::Eval(const Condition& c, const MonitorInput& in, bool armed, double* signal,
+                        const Condition** leaf) const {
   auto cmp = [&](double v) {
     *signal = v;
+    *leaf = &c;
     return c.greater ? v >= c.threshold : v <= c.threshold;
   };
   switch (c.kind) {
@@ -242,22 +243,30 @@ bool StateMonitor::Eval(const StateMachine& sm, const Condition& c, const Monito
     case Condition::Kind::kConverged: {
       const auto it = in.converged.find(c.name);
       *signal = it != in.converged.end() && it->second ? 1.0 : 0.0;
+      *leaf = &c;
       return *signal > 0.5;
     }
     case Condition::Kind::kAll: {
+      // All children are evaluated (no short cut), the first one names the value.
       bool all = !c.children.empty();
       double first = 0.0;
+      const Condition* first_leaf = nullptr;
       for (size_t i = 0; i < c.children.size(); ++i) {
         double s = 0.0;
-        all = Eval(sm, c.children[i], in, armed, &s) && all;
-        if (i == 0) first = s;
+        const Condition* l = nullptr;
+        all = Eval(c.children[i], in, armed, &s, &l) && all;
+        if (i == 0) {
+          first = s;
+          first_leaf = l;
+        }
       }
       *signal = first;
+      *leaf = first_leaf;
       return all;
     }
     case Condition::Kind::kAny:
       for (const Condition& ch : c.children)
-        if (Eval(sm, ch, in, armed, signal)) return true;
+        if (Eval(ch, in, armed, signal, leaf)) return true;
       return false;
   }
   return false;
@@ -278,15 +287,18 @@ TransitionCheck StateMonitor::Check(const StateMachine& sm, int state, const Mon
   for (size_t k = 0; k < s.transitions.size(); ++k) {
     const Transition& tr = s.transitions[k];
     double signal = 0.0;
-    const bool holds = Eval(sm, tr.when, in, armed, &signal);
+    const Condition* leaf = &tr.when;
+    const bool holds = Eval(tr.when, in, armed, &signal, &leaf);
     const bool debounced = tr.when.HasForce();
     debounce_[k] = holds ? debounce_[k] + 1 : 0;
     if (debounce_[k] < (debounced ? sm.debounce_samples : 1)) continue;
     for (const std::string& c : tr.increments) ++counters_[c];
     r.transition = static_cast<int>(k);
     r.signal = signal;
-    r.reason = tr.when.Describe() + " (" + s.motionframe + "): value " +
-               Quantity(signal, tr.when.output, tr.when.kind);
+    if (leaf == nullptr) leaf = &tr.when;
+    r.reason = tr.when.Describe() + " (" + s.motionframe + "): " +
+               (leaf != &tr.when ? leaf->Describe() + " with " : std::string("value ")) +
+               Quantity(signal, leaf->output, leaf->kind);
     if (tr.target == "done") {
       r.result = TransitionCheck::Result::kDone;
     } else if (tr.target == "fail") {

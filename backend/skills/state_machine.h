@@ -147,8 +147,9 @@ class StateMonitor {
   double time_in_state(double t) const { return t - t_enter_; }
 
  private:
-  bool Eval(const StateMachine& sm, const Condition& c, const MonitorInput& in, bool armed,
-            double* signal) const;
+  // signal, leaf: the value and the scalar condition that decided (for the reason).
+  bool Eval(const Condition& c, const MonitorInput& in, bool armed, double* signal,
+            const Condition** leaf) const;
 
   double t_enter_ = 0.0;
   std::array<double, 6> y_enter_{};

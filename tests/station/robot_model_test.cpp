@@ -105,12 +105,13 @@ TEST(Robots, LoadWithExpectedSizes) {
   EXPECT_EQ(yumi.arms.size(), 2u);
   for (const std::string r : {"irb140", "irb120"}) {
     const RobotModel m = LoadRobotModel(RobotPath(r));
+    const bool gripper = r == "irb140";  // the IRB140 carries a parallel gripper
     EXPECT_EQ(m.name, r);
-    EXPECT_EQ(m.nq, 6);
+    EXPECT_EQ(m.nq, gripper ? 8 : 6);
     ASSERT_EQ(m.arms.size(), 1u);
     EXPECT_EQ(m.arms[0].name, r);
     EXPECT_EQ(m.arms[0].joints.size(), 6u);
-    EXPECT_FALSE(m.arms[0].gripper.present);
+    EXPECT_EQ(m.arms[0].gripper.present, gripper);
     EXPECT_EQ(m.links[m.arms[0].flange_link].name, r + "_link_6");
   }
 }
@@ -272,7 +273,9 @@ TEST(Robots, HomePosesAreInsideLimitsAndPointTheToolDown) {
 }
 
 TEST(Robots, TotalMassesMatchTheProductSpecifications) {
-  const std::map<std::string, double> total = {{"yumi", 38.0}, {"irb140", 98.0}, {"irb120", 25.0}};
+  // The IRB140's 98 kg is the bare arm; its parallel gripper (0.5 kg base + 2 x 10 g fingers)
+  // is forcecell's own tool. YuMi's 38 kg includes its grippers.
+  const std::map<std::string, double> total = {{"yumi", 38.0}, {"irb140", 98.0 + 0.52}, {"irb120", 25.0}};
   for (const auto& [robot, kg] : total) {
     const RobotModel m = LoadRobotModel(RobotPath(robot));
     double sum = 0.0;

@@ -233,7 +233,93 @@
     </collision>
   </link>
 
+  <!-- parallel gripper on the flange (forcecell's own design: the geometry of the YuMi smart
+       gripper's fingers on a heavier base, 40 N grip force), as in the thesis' IRB140 snapfit -->
+  <joint name="irb140_joint_gripper" type="fixed">
+    <parent link="irb140_link_6"/>
+    <child link="irb140_gripper_base"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+
+  <link name="irb140_gripper_base">
+    <inertial>
+      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <mass value="0.5"/>
+      <inertia ixx="0.000416667" ixy="0" ixz="0" iyy="0.000533333" iyz="0" izz="0.000416667"/>
+    </inertial>
+    <visual>
+      <geometry><mesh filename="meshes/irb140_gripper_base.stl"/></geometry>
+      <material name="abb_grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.06 0.08"/></geometry>
+    </collision>
+  </link>
+
+  <!-- finger a opens along +x of the flange, 0..25 mm -->
+  <joint name="irb140_finger_a" type="prismatic">
+    <parent link="irb140_gripper_base"/>
+    <child link="irb140_finger_a"/>
+    <origin xyz="0 0 0.0837" rpy="0 0 0"/>
+    <axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.025" effort="40" velocity="0.025"/>
+  </joint>
+  <!-- J_eff = 0.01 (links at home) + 0.987 (armature) kg m^2 [kg]: kv/J_eff = 80.0 rad/s -->
+  <forcecell:drive joint="irb140_finger_a" gear_ratio="3141.59" tau_c_min="-1" tau_c_max="1" viscous="5"
+      motor_inertia="1e-07" kp="20" kv="79.8" ki="1280" torque_limit="40" encoder_bits="17"
+      torque_noise="0.1"/>
+
+  <link name="irb140_finger_a">
+    <inertial>
+      <origin xyz="0.004 0 0.0225" rpy="0 0 0"/>
+      <mass value="0.01"/>
+      <inertia ixx="2.02083e-06" ixy="0" ixz="0" iyy="1.74083e-06" iyz="0" izz="3.86667e-07"/>
+    </inertial>
+    <visual>
+      <geometry><mesh filename="meshes/irb140_finger_a.stl"/></geometry>
+      <material name="abb_grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0.004 0 0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.008 0.02 0.045"/></geometry>
+    </collision>
+  </link>
+
+  <!-- finger b opens along -x of the flange, 0..25 mm -->
+  <joint name="irb140_finger_b" type="prismatic">
+    <parent link="irb140_gripper_base"/>
+    <child link="irb140_finger_b"/>
+    <origin xyz="0 0 0.0837" rpy="0 0 0"/>
+    <axis xyz="-1 0 0"/>
+    <limit lower="0" upper="0.025" effort="40" velocity="0.025"/>
+  </joint>
+  <!-- J_eff = 0.01 (links at home) + 0.987 (armature) kg m^2 [kg]: kv/J_eff = 80.0 rad/s -->
+  <forcecell:drive joint="irb140_finger_b" gear_ratio="3141.59" tau_c_min="-1" tau_c_max="1" viscous="5"
+      motor_inertia="1e-07" kp="20" kv="79.8" ki="1280" torque_limit="40" encoder_bits="17"
+      torque_noise="0.1"/>
+
+  <link name="irb140_finger_b">
+    <inertial>
+      <origin xyz="-0.004 0 0.0225" rpy="0 0 0"/>
+      <mass value="0.01"/>
+      <inertia ixx="2.02083e-06" ixy="0" ixz="0" iyy="1.74083e-06" iyz="0" izz="3.86667e-07"/>
+    </inertial>
+    <visual>
+      <geometry><mesh filename="meshes/irb140_finger_b.stl"/></geometry>
+      <material name="abb_grey"/>
+    </visual>
+    <collision>
+      <origin xyz="-0.004 0 0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.008 0.02 0.045"/></geometry>
+    </collision>
+  </link>
+
   <!-- home: a ready pose, tool flange pointing down in front of the robot -->
   <forcecell:arm name="irb140" base_link="irb140_base_link" flange_link="irb140_link_6"
       home="0.0000 0.2000 0.3000 0.0000 1.0708 0.0000"/>
+
+  <!-- TCP between the finger pads (middle of the 45 mm fingers) -->
+  <forcecell:gripper arm="irb140" finger_joints="irb140_finger_a irb140_finger_b" max_force="40"
+      tcp_xyz="0 0 0.1062" tcp_rpy="0 0 0"/>
 </robot>

@@ -194,8 +194,8 @@ TEST(SimCellTest, WristSensorMeasuresAPushOnTheGrippedPart) {
 
 TEST(SimCellTest, WristSensorWithoutAToolLinkIsAnInputError) {
   const StationModel st = Station(
-      "<robot name=\"irb\" urdf=\"resource:robots/irb140/irb140.urdf\"/>"
-      "<sensor name=\"w\" mount=\"irb/irb140\"/>");
+      "<robot name=\"irb\" urdf=\"resource:robots/irb120/irb120.urdf\"/>"
+      "<sensor name=\"w\" mount=\"irb/irb120\"/>");
   try {
     SimCell::Create(st);
     FAIL() << "expected an InputError";
