@@ -59,7 +59,7 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
       std::cout << "  " << c.part_frame << " -> " << c.target_frame << ": "
                 << c.position_error * 1000.0 << " mm (tolerance " << c.tolerance * 1000.0
                 << " mm) " << (c.ok ? "ok" : "NOT OK") << "\n";
-    std::cout << "report: " << f.json << "\n";
+    std::cout << "report: " << f.html << "\n";
     return r.success ? kExitOk : kExitTaskFailed;
   }
   std::vector<fc::RunResult> runs(trials);
@@ -86,7 +86,7 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
   for (std::thread& t : pool) t.join();
   if (!error.empty()) throw std::runtime_error(error);
   const fc::TrialsSummary s = fc::SummarizeTrials(runs);
-  fc::WriteTrialsReport(project, runs, s, out);
+  const fc::TrialsReportFiles files = fc::WriteTrialsReport(project, runs, s, out);
   // Full reports for the first trial and for every failure; the summary has the rest.
   for (const fc::RunResult& r : runs)
     if (!r.success || r.seed == seed)
@@ -94,8 +94,9 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
   std::cout << project.name << ": " << s.successes << "/" << s.trials << " trials succeeded ("
             << s.success_rate * 100.0 << " %), cycle time mean " << s.cycle_mean << " s (min "
             << s.cycle_min << ", max " << s.cycle_max << ")\n";
-  for (const auto& [why, n] : s.failure_reasons) std::cout << "  " << n << " x " << why << "\n";
-  std::cout << "report: " << (fs::path(out) / "report.json").string() << "\n";
+  for (const fc::FailureGroupStats& g : s.failure_reasons)
+    std::cout << "  " << g.count << " x " << g.reason << "\n";
+  std::cout << "report: " << files.html << "\n";
   return s.successes == s.trials ? kExitOk : kExitTaskFailed;
 }
 

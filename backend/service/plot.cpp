@@ -13,6 +13,7 @@
 #include <QString>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -671,13 +672,396 @@ QImage Render(const PlotSpec& spec_in) {
   return img;
 }
 
+// ---- state plots ------------------------------------------------------------------------
+
+// rgb blended towards white by f in [0, 1]
+QColor MixWhite(uint32_t rgb, double f) {
+  auto m = [f](uint32_t c) { return static_cast<int>(std::lround(c + (255.0 - c) * f)); };
+  return QColor(m((rgb >> 16) & 0xff), m((rgb >> 8) & 0xff), m(rgb & 0xff));
+}
+
+// Shaded blocks behind the rows of a skill, alternating between neighbouring skills.
+constexpr uint32_t kGroupFill[] = {0xe9eff7, 0xf4eee3};
+const QColor kAlert(0xb7, 0x1c, 0x1c);
+
+QImage RenderStates(const StatePlotSpec& spec_in, StatePlotLayout* layout) {
+  StatePlotSpec spec = spec_in;
+  FC_DEMAND(spec.width >= 200 && spec.width <= 8192);
+  FC_DEMAND(spec.height == 0 || (spec.height >= 150 && spec.height <= 8192));
+  if (spec.rows.empty()) spec.rows.emplace_back();  // an empty axis, not a blank image
+  const int n_rows = static_cast<int>(spec.rows.size());
+  for (const StateTrace& tr : spec.traces)
+    for (const StateInterval& iv : tr.intervals) FC_DEMAND(iv.row >= 0 && iv.row < n_rows);
+  const bool bars = spec.style == StatePlotSpec::Style::kBars;
+
+  // the fonts of a 1400 x 1000 signal plot, so both read alike side by side
+  const Fonts fonts = MakeFonts(static_cast<int>(std::lround(spec.width / 1.4)));
+  QFont heading_font = fonts.axis_label;
+  heading_font.setBold(true);
+  QFont alert_font = fonts.small;
+  alert_font.setBold(true);
+  const QFontMetricsF fm_title(fonts.title), fm_label(fonts.axis_label), fm_tick(fonts.tick),
+      fm_small(fonts.small), fm_heading(heading_font), fm_alert(alert_font);
+  const double pad = fm_label.height() * 0.7;
+  const double tick_len = std::max(3.0, fm_tick.height() * 0.25);
+  const double line_w = std::max(1.5, 0.09 * fm_label.height());
+  const int W = spec.width;
+
+  // time range of the intervals and markers, a little room after the last one
+  double t_lo = std::numeric_limits<double>::infinity();
+  double t_hi = -std::numeric_limits<double>::infinity();
+  auto cover = [&](double t) {
+    if (!Plottable(t)) return;
+    t_lo = std::min(t_lo, t);
+    t_hi = std::max(t_hi, t);
+  };
+  for (const StateTrace& tr : spec.traces)
+    for (const StateInterval& iv : tr.intervals) {
+      cover(iv.t0);
+      cover(iv.t1);
+    }
+  for (const TimeMarker& m : spec.markers) cover(m.t);
+  WidenRange(&t_lo, &t_hi);
+  t_hi += 0.02 * (t_hi - t_lo);
+
+  // left column: row labels, indented under their skill's heading
+  const double indent = fm_label.height();
+  std::unordered_set<int> headed;  // groups that have a heading row
+  for (const StateRow& r : spec.rows)
+    if (r.heading && r.group >= 0) headed.insert(r.group);
+  auto indented = [&](const StateRow& r) { return !r.heading && headed.count(r.group) > 0; };
+  double label_w = 0.0;
+  for (const StateRow& r : spec.rows)
+    label_w = std::max(label_w, (r.heading ? fm_heading : fm_label).horizontalAdvance(Q(r.label)) +
+                                    (indented(r) ? indent : 0.0));
+  label_w = std::min(label_w, 0.4 * W);
+  const double left = pad + label_w + pad;
+
+  // time axis: tick spacing from a typical label width, as in the signal plots
+  const double plot_w_guess = W - left - 2.0 * pad;
+  Axis x = MakeAxis(t_lo, t_hi, 2);
+  {
+    double widest = 0.0;
+    for (const QString& s : MakeAxis(t_lo, t_hi, 10).labels)
+      widest = std::max(widest, fm_tick.horizontalAdvance(s));
+    const int target =
+        std::clamp(static_cast<int>(plot_w_guess / (widest + 3.5 * fm_tick.height())), 2, 20);
+    x = MakeAxis(t_lo, t_hi, target);
+  }
+  double right_margin = 1.5 * pad;
+  if (!x.labels.empty())
+    right_margin = std::max(right_margin, 0.5 * fm_tick.horizontalAdvance(x.labels.back()) + 4.0);
+  const double plot_l = Snap(left), plot_r = Snap(W - right_margin);
+  auto map_x = [&](double t) { return plot_l + (t - x.lo) / (x.hi - x.lo) * (plot_r - plot_l); };
+
+  // marker labels on lines above the plot: each takes the first line where it clashes with
+  // no other, right of its line if there is room, else left of it
+  struct MarkerLabel {
+    QRectF rect;  // x extent; y is set once the strip's position is known
+    QString text;
+    int line;
+    size_t index;
+  };
+  std::vector<MarkerLabel> marker_labels;
+  int strip_lines = 0;
+  {
+    std::vector<size_t> order;
+    for (size_t k = 0; k < spec.markers.size(); ++k)
+      if (Plottable(spec.markers[k].t)) order.push_back(k);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return spec.markers[a].t < spec.markers[b].t; });
+    for (size_t k : order) {
+      const QString text = fm_small.elidedText(Q(spec.markers[k].label), Qt::ElideRight, 0.4 * W);
+      if (text.isEmpty()) continue;
+      const double w = fm_small.horizontalAdvance(text) + 6.0;
+      const double xm = map_x(spec.markers[k].t);
+      const double x0 = xm + 4.0 + w <= W - 2.0 ? xm + 4.0 : xm - 4.0 - w;
+      const QRectF rect(x0, 0.0, w, 1.0);
+      int line = 0;
+      for (;; ++line) {
+        bool clash = false;
+        for (const MarkerLabel& o : marker_labels)
+          clash =
+              clash || (o.line == line && o.rect.adjusted(-6.0, 0.0, 6.0, 0.0).intersects(rect));
+        if (!clash) break;
+      }
+      marker_labels.push_back({rect, text, line, k});
+      strip_lines = std::max(strip_lines, line + 1);
+    }
+  }
+  const double strip_line_h = fm_small.height() + 4.0;
+
+  // vertical layout
+  double top = pad;
+  QRectF title_rect;
+  if (!spec.title.empty()) {
+    title_rect = QRectF(0, top, W, fm_title.height());
+    top += fm_title.height() + pad * 0.6;
+  }
+  const double strip_top = top;
+  top += strip_lines * strip_line_h;
+  const double below = tick_len + 1.0 + fm_tick.height() + 0.4 * pad +
+                       (spec.x_label.empty() ? 0.0 : fm_label.height()) + pad;
+  double row_h = std::round(fm_label.height() * 1.6);
+  int H = static_cast<int>(std::ceil(top + n_rows * row_h + below));
+  // a given height, or very many rows, squeeze the rows (a label may then overlap its
+  // neighbours, the bars stay apart)
+  if (spec.height > 0 || H > 8192) {
+    H = spec.height > 0 ? spec.height : 8192;
+    row_h = std::max(1.0, (H - top - below) / n_rows);
+    H = std::max(H, static_cast<int>(std::ceil(top + n_rows * row_h + below)));
+  }
+  const QRectF plot(QPointF(plot_l, Snap(top)), QPointF(plot_r, Snap(top + n_rows * row_h)));
+  auto row_top = [&](int i) { return plot.top() + i * row_h; };
+  auto row_mid = [&](int i) { return plot.top() + (i + 0.5) * row_h; };
+
+  QImage img(W, H, QImage::Format_ARGB32_Premultiplied);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setRenderHint(QPainter::TextAntialiasing, true);
+  // occupancy mask for the legend placement (bars, notes, lines)
+  QImage occ(W, H, QImage::Format_Grayscale8);
+  occ.fill(0);
+  QPainter po(&occ);
+  po.setPen(QPen(Qt::white, line_w + 1.0));
+  po.setBrush(Qt::white);
+
+  if (!spec.title.empty())
+    DrawText(&p, title_rect, Qt::AlignHCenter | Qt::AlignVCenter,
+             fm_title.elidedText(Q(spec.title), Qt::ElideRight, W - 2 * pad), fonts.title, kText);
+
+  // skill blocks behind labels and plot
+  int parity = 0;
+  for (int i = 0; i < n_rows;) {
+    int j = i + 1;
+    const int g = spec.rows[i].group;
+    while (g >= 0 && j < n_rows && spec.rows[j].group == g) ++j;
+    if (g >= 0) {
+      p.fillRect(QRectF(QPointF(0.5 * pad, row_top(i)), QPointF(plot.right(), row_top(j))),
+                 Rgb(kGroupFill[parity % 2]));
+      ++parity;
+    }
+    i = j;
+  }
+
+  // grid: a guide along every row, time ticks across
+  p.setPen(QPen(kGrid, 1.0));
+  for (int i = 0; i < n_rows; ++i) {
+    const double yy = Snap(row_mid(i));
+    p.drawLine(QPointF(plot.left(), yy), QPointF(plot.right(), yy));
+  }
+  for (double t : x.ticks) {
+    const double xx = Snap(map_x(t));
+    p.drawLine(QPointF(xx, plot.top()), QPointF(xx, plot.bottom()));
+  }
+
+  // row labels
+  for (int i = 0; i < n_rows; ++i) {
+    const StateRow& r = spec.rows[i];
+    const double x0 = pad + (indented(r) ? indent : 0.0);
+    const QFontMetricsF& fm = r.heading ? fm_heading : fm_label;
+    const QString text = fm.elidedText(Q(r.label), Qt::ElideRight, label_w - (x0 - pad));
+    DrawText(&p, QRectF(x0, row_top(i), label_w - (x0 - pad) + 2.0, row_h),
+             Qt::AlignLeft | Qt::AlignVCenter, text, r.heading ? heading_font : fonts.axis_label,
+             kText);
+  }
+
+  p.save();
+  p.setClipRect(plot);
+  po.setClipRect(plot);
+  if (bars) {
+    // bars first, then their notes on top
+    struct Note {
+      QRectF rect;
+      QString text;
+      bool alert;
+      QColor color;
+    };
+    std::vector<Note> notes;
+    for (const StateTrace& tr : spec.traces) {
+      for (const StateInterval& iv : tr.intervals) {
+        if (!Plottable(iv.t0) || !Plottable(iv.t1)) continue;
+        const double x0 =
+            std::round(std::clamp(map_x(std::min(iv.t0, iv.t1)), plot.left(), plot.right()));
+        const double x1 = std::max(x0 + 2.0, std::round(std::clamp(map_x(std::max(iv.t0, iv.t1)),
+                                                                   plot.left(), plot.right())));
+        const double h = std::round((iv.summary ? 0.22 : 0.58) * row_h);
+        const QRectF bar(QPointF(x0, std::round(row_mid(iv.row) - 0.5 * h)), QSizeF(x1 - x0, h));
+        p.fillRect(bar, iv.summary ? MixWhite(tr.rgb, 0.45) : Rgb(tr.rgb));
+        po.fillRect(bar, Qt::white);
+        if (iv.note.empty()) continue;
+        const QFontMetricsF& fm = iv.alert ? fm_alert : fm_small;
+        const double gap = 0.35 * fm.height();
+        const double nh = fm.height();
+        const double room_r = plot.right() - 3.0 - (x1 + gap);
+        const double room_l = x0 - gap - (plot.left() + 3.0);
+        // beside the bar, right or left; else inside a long enough bar; else elided beside
+        QString text = Q(iv.note);
+        double w = fm.horizontalAdvance(text);
+        double nx = x1 + gap;
+        QColor color = iv.alert ? kAlert : kAxisText;
+        if (w > room_r && w <= room_l) {
+          nx = x0 - gap - w;
+        } else if (w > room_r && !iv.summary && w + 2.0 * gap <= x1 - x0) {
+          nx = x0 + gap;
+          color = Qt::white;
+        } else if (w > room_r) {
+          text = fm.elidedText(text, Qt::ElideRight, std::max(room_r, room_l));
+          w = fm.horizontalAdvance(text);
+          if (room_r < room_l) nx = x0 - gap - w;
+        }
+        if (text.isEmpty()) continue;
+        notes.push_back(
+            {QRectF(nx, row_mid(iv.row) - 0.5 * nh, w + 2.0, nh), text, iv.alert, color});
+        po.fillRect(notes.back().rect, Qt::white);
+      }
+    }
+    for (const Note& n : notes)
+      DrawText(&p, n.rect, Qt::AlignLeft | Qt::AlignVCenter, n.text,
+               n.alert ? alert_font : fonts.small, n.color);
+  } else {
+    // step lines: hold each level until the next interval starts, then step to its row;
+    // later traces are drawn narrower so an identical earlier one still shows around them
+    for (size_t k = 0; k < spec.traces.size(); ++k) {
+      const StateTrace& tr = spec.traces[k];
+      QPolygonF line;
+      for (const StateInterval& iv : tr.intervals) {
+        if (!Plottable(iv.t0) || !Plottable(iv.t1)) continue;
+        const double yy = row_mid(iv.row);
+        if (!line.isEmpty()) line << QPointF(map_x(iv.t0), line.back().y());
+        line << QPointF(map_x(iv.t0), yy) << QPointF(map_x(iv.t1), yy);
+      }
+      if (line.isEmpty()) continue;
+      QPen pen(Rgb(tr.rgb), line_w * std::max(1.0, 1.9 - 0.45 * static_cast<double>(k)));
+      pen.setJoinStyle(Qt::MiterJoin);
+      pen.setCapStyle(Qt::FlatCap);
+      p.setPen(pen);
+      p.setBrush(Qt::NoBrush);
+      p.drawPolyline(line);
+      po.drawPolyline(line);
+    }
+  }
+  p.restore();
+
+  // markers: dashed lines from their label to the time axis
+  for (MarkerLabel& l : marker_labels) {
+    const TimeMarker& m = spec.markers[l.index];
+    const double xm = Snap(map_x(m.t));
+    l.rect = QRectF(l.rect.left(), strip_top + l.line * strip_line_h, l.rect.width(), strip_line_h);
+    QPen pen(Rgb(m.rgb), std::max(1.0, 0.8 * line_w));
+    pen.setDashPattern({5.0, 3.5});
+    pen.setCapStyle(Qt::FlatCap);
+    p.setPen(pen);
+    p.drawLine(QPointF(xm, l.rect.center().y()), QPointF(xm, plot.bottom()));
+    po.drawLine(QPointF(xm, plot.top()), QPointF(xm, plot.bottom()));
+    DrawText(&p, l.rect, Qt::AlignCenter, l.text, fonts.small, Rgb(m.rgb).darker(115));
+  }
+  po.end();
+
+  // frame, time ticks and labels
+  p.setPen(QPen(kFrame, 1.0));
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(plot);
+  for (size_t k = 0; k < x.ticks.size(); ++k) {
+    const double xx = Snap(map_x(x.ticks[k]));
+    p.setPen(QPen(kFrame, 1.0));
+    p.drawLine(QPointF(xx, plot.bottom()), QPointF(xx, plot.bottom() + tick_len));
+    const double w = fm_tick.horizontalAdvance(x.labels[k]) + 4.0;
+    DrawText(&p, QRectF(xx - 0.5 * w, plot.bottom() + tick_len + 1.0, w, fm_tick.height()),
+             Qt::AlignHCenter | Qt::AlignTop, x.labels[k], fonts.tick, kAxisText);
+  }
+  if (!spec.x_label.empty())
+    DrawText(&p,
+             QRectF(plot.left(), plot.bottom() + tick_len + 1.0 + fm_tick.height() + 0.4 * pad,
+                    plot.width(), fm_label.height()),
+             Qt::AlignHCenter | Qt::AlignTop, Q(spec.x_label), fonts.axis_label, kText);
+
+  // legend: an arm's bar colour or a run's line
+  std::vector<const StateTrace*> entries;
+  for (const StateTrace& tr : spec.traces)
+    if (!tr.label.empty()) entries.push_back(&tr);
+  if (!entries.empty()) {
+    const double sample_w = 2.2 * fm_small.height();
+    const double legend_row = fm_small.height() + 2.0;
+    const double max_text = 0.45 * plot.width();
+    double text_w = 0.0;
+    for (const StateTrace* tr : entries)
+      text_w = std::max(text_w, std::min(max_text, fm_small.horizontalAdvance(Q(tr->label))));
+    const int rows = std::max(1, std::min(static_cast<int>(entries.size()),
+                                          static_cast<int>((plot.height() - 16.0) / legend_row)));
+    const QSizeF size(10.0 + sample_w + 6.0 + text_w + 10.0, 8.0 + rows * legend_row);
+    const QRectF box = PlaceLegend(occ, plot, size, 6.0, 0.5 * legend_row);
+    p.setPen(QPen(QColor(0x9a, 0x9a, 0x9a), 1.0));
+    p.setBrush(QColor(255, 255, 255, 235));
+    p.drawRect(QRectF(QPointF(Snap(box.left()), Snap(box.top())),
+                      QPointF(Snap(box.right()), Snap(box.bottom()))));
+    p.setBrush(Qt::NoBrush);
+    for (int k = 0; k < rows; ++k) {
+      const StateTrace& tr = *entries[k];
+      const double cy = box.top() + 4.0 + (k + 0.5) * legend_row;
+      if (bars) {
+        const double h = std::round(0.6 * fm_small.height());
+        p.fillRect(QRectF(std::round(box.left() + 10.0), std::round(cy - 0.5 * h),
+                          std::round(sample_w), h),
+                   Rgb(tr.rgb));
+      } else {
+        QPen pen(Rgb(tr.rgb), line_w * std::max(1.0, 1.9 - 0.45 * k));
+        pen.setCapStyle(Qt::FlatCap);
+        p.setPen(pen);
+        p.drawLine(QPointF(box.left() + 10.0, cy), QPointF(box.left() + 10.0 + sample_w, cy));
+      }
+      const QString text = fm_small.elidedText(Q(tr.label), Qt::ElideRight, text_w);
+      DrawText(&p,
+               QRectF(box.left() + 10.0 + sample_w + 6.0, cy - 0.5 * legend_row, text_w + 2.0,
+                      legend_row),
+               Qt::AlignLeft | Qt::AlignVCenter, text, fonts.small, kText);
+    }
+  }
+  p.end();
+
+  layout->width = W;
+  layout->height = H;
+  layout->plot_left = plot.left();
+  layout->plot_right = plot.right();
+  layout->plot_top = plot.top();
+  layout->plot_bottom = plot.bottom();
+  layout->t_lo = x.lo;
+  layout->t_hi = x.hi;
+  layout->row_height = row_h;
+  layout->row_y.clear();
+  for (int i = 0; i < static_cast<int>(spec_in.rows.size()); ++i)
+    layout->row_y.push_back(row_mid(i));
+  return img;
+}
+
+// Saves opaque (no alpha) to "<path>.tmp", then renames over the path.
+void SavePng(const QImage& image, const std::string& png_path) {
+  if (png_path.empty()) throw std::runtime_error("cannot write plot PNG: no path given");
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  const std::string tmp = png_path + ".tmp";
+  if (!img.save(Q(tmp), "PNG"))
+    throw std::runtime_error("cannot write plot PNG '" + png_path + "'");
+  std::error_code ec;
+  std::filesystem::rename(tmp, png_path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write plot PNG '" + png_path + "'");
+  }
+}
+
 }  // namespace
 
 void RenderPlotPng(const PlotSpec& spec, const std::string& png_path) {
   EnsureGuiApplication();
-  const QImage img = Render(spec).convertToFormat(QImage::Format_RGB32);  // opaque: no alpha
-  if (png_path.empty() || !img.save(Q(png_path), "PNG"))
-    throw std::runtime_error("cannot write plot PNG '" + png_path + "'");
+  SavePng(Render(spec), png_path);
+}
+
+StatePlotLayout RenderStatePlotPng(const StatePlotSpec& spec, const std::string& png_path) {
+  EnsureGuiApplication();
+  StatePlotLayout layout;
+  SavePng(RenderStates(spec, &layout), png_path);
+  return layout;
 }
 
 int PngPixels::DistinctColors() const {

@@ -1,15 +1,17 @@
 #include "backend/service/report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
-#include <regex>
 #include <sstream>
 
+#include "backend/service/html_report.h"
 #include "backend/service/plot.h"
 #include "forcecell/version.h"
 #include "station/errors.h"
@@ -51,6 +53,23 @@ std::string Num(double v) {
 json ReportHeader(const Project& project) {
   return {{"project", project.name}, {"software", {{"name", "forcecell"}, {"version", kVersion}}}};
 }
+
+std::string Fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// The force or torque along a state's search output, named as transition reasons name it.
+std::string SearchSignal(const StepRecord& s) {
+  if (s.search_output < 0 || s.search_output >= 6) return "";
+  return std::string(s.search_output < 3 ? "F_" : "M_") + kAxis[s.search_output];
+}
+
+// Arms and runs get fixed colours in order of appearance; red and green stay free for
+// outcomes where a plot shows them.
+constexpr uint32_t kArmColors[] = {0x1f77b4, 0xff7f0e, 0x9467bd, 0x8c564b, 0x17becf, 0x7f7f7f};
+constexpr uint32_t kRunColors[] = {0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd, 0xff7f0e, 0x8c564b};
 
 }  // namespace
 
@@ -94,6 +113,8 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   files.json = (fs::path(dir) / "report.json").string();
   files.csv = (fs::path(dir) / "signals.csv").string();
   files.png = (fs::path(dir) / "forces.png").string();
+  files.states_png = (fs::path(dir) / "states.png").string();
+  files.html = (fs::path(dir) / "report.html").string();
 
   json j = ReportHeader(project);
   j["seed"] = run.seed;
@@ -105,19 +126,48 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   j["logged_arm"] = run.logged_arm;
   j["logged_sensor"] = run.logged_sensor;
   json states = json::array();
-  for (const StepRecord& s : run.steps) {
-    json e = {{"name", s.name},       {"kind", s.kind},       {"start_s", s.t_start},
-              {"end_s", s.t_end},     {"duration_s", s.t_end - s.t_start},
-              {"fired_by", s.fired_by}};
+  for (size_t i = 0; i < run.steps.size(); ++i) {
+    const StepRecord& s = run.steps[i];
+    json e = {{"index", i},
+              {"name", s.name},
+              {"kind", s.kind},
+              {"arm", s.arm},
+              {"start_s", s.t_start},
+              {"end_s", s.t_end},
+              {"duration_s", s.t_end - s.t_start},
+              {"fired_by", s.fired_by},
+              {"ok", !StepFailed(run, i)}};
     if (s.kind == "skill") {
       e["skill"] = s.skill;
-      e["signal"] = std::string("F_") + kAxis[s.search_output];
+      e["signal"] = SearchSignal(s);
       e["threshold"] = s.threshold;
-      e["signal_value"] = std::isnan(s.signal) ? json(nullptr) : json(s.signal);
+      e["signal_value"] = std::isfinite(s.signal) ? json(s.signal) : json(nullptr);
     }
     states.push_back(e);
   }
   j["states"] = states;
+  // thesis Table 3.1: each skill (native steps on their own), its time, which arm
+  json skills = json::array();
+  for (const SkillTiming& t : SkillTimings(run))
+    skills.push_back({{"name", t.name},
+                      {"kind", t.kind},
+                      {"arm", t.arm},
+                      {"start_s", t.t_start},
+                      {"end_s", t.t_end},
+                      {"duration_s", t.duration},
+                      {"states", t.states},
+                      {"first_step", t.first_step},
+                      {"ok", t.ok},
+                      {"outcome", t.outcome}});
+  j["skills"] = skills;
+  json arms = json::array();
+  for (const ArmTiming& a : ArmTimings(run))
+    arms.push_back({{"arm", a.arm},
+                    {"start_s", a.t_start},
+                    {"end_s", a.t_end},
+                    {"busy_s", a.busy},
+                    {"steps", a.steps}});
+  j["arms"] = arms;
   json crit = json::array();
   for (const CriterionResult& c : run.criteria)
     crit.push_back({{"part_frame", c.part_frame},
@@ -130,6 +180,7 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   json parts = json::object();
   for (const auto& [name, X] : run.initial_part_poses) parts[name] = PoseJson(X);
   j["initial_part_poses"] = parts;
+  j["files"] = {"report.json", "signals.csv", "forces.png", "states.png", "report.html"};
   WriteText(files.json, j.dump(2) + "\n");
   WriteText(files.csv, SignalsCsv(run));
 
@@ -168,7 +219,8 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
     b.t0 = s.t_start;
     b.t1 = s.t_end;
     spec.bands.push_back(b);
-    if (s.kind == "skill" && s.search_output >= 0 && s.search_output < 3) {
+    // threshold 0: the state has no force threshold (it ends by travel, time, ...)
+    if (s.kind == "skill" && s.search_output >= 0 && s.search_output < 3 && s.threshold != 0.0) {
       PlotThreshold th;
       th.label = s.name + ": F_" + std::string(kAxis[s.search_output]) + " " +
                  (s.threshold > 0 ? ">= " : "<= ") + Num(s.threshold) + " N";
@@ -183,24 +235,340 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   spec.panels.push_back(std::move(ft));
   spec.panels.push_back(std::move(pos));
   RenderPlotPng(spec, files.png);
+  // the failure reason is written beside its step in this plot
+  WriteStatesPng(run, files.states_png,
+                 project.name + " - seed " + std::to_string(run.seed) + " - " +
+                     (run.success ? "succeeded" : "failed") + " - cycle " +
+                     Fixed(run.cycle_time_s, 2) + " s");
+  WriteText(files.html,
+            RunReportHtml(project, run,
+                          {{"Forces against time: the states shaded, each guarded motion's "
+                            "threshold dashed.",
+                            files.png},
+                           {"State sequence: one row per step, a skill's states under its "
+                            "heading, bars coloured by arm.",
+                            files.states_png}}));
   return files;
 }
 
+bool StepFailed(const RunResult& run, size_t index) {
+  FC_DEMAND(index < run.steps.size());
+  const StepRecord& s = run.steps[index];
+  if (s.fired_by == "aborted") return true;
+  if (s.kind != "skill") return s.fired_by != "done";
+  // a skill state's failed check (timeout, force limit) is the reason the run gives
+  if (run.success || s.fired_by.empty()) return false;
+  const std::string& o = run.outcome;
+  return o.size() >= s.fired_by.size() &&
+         o.compare(o.size() - s.fired_by.size(), s.fired_by.size(), s.fired_by) == 0;
+}
+
+namespace {
+
+// The timing rows and, for each, the indices of its steps.
+std::vector<SkillTiming> TimingRows(const RunResult& run,
+                                    std::vector<std::vector<size_t>>* members) {
+  std::vector<SkillTiming> rows;
+  members->clear();
+  std::map<std::string, size_t> last_row;  // per arm
+  for (size_t i = 0; i < run.steps.size(); ++i) {
+    const StepRecord& s = run.steps[i];
+    const bool skill = s.kind == "skill";
+    size_t r = rows.size();
+    if (skill) {
+      const auto it = last_row.find(s.arm);
+      if (it != last_row.end() && rows[it->second].kind == "skill" &&
+          rows[it->second].name == s.skill)
+        r = it->second;
+    }
+    if (r == rows.size()) {
+      SkillTiming t;
+      t.name = skill ? s.skill : s.name;
+      t.kind = skill ? "skill" : "native";
+      t.arm = s.arm;
+      t.t_start = s.t_start;
+      t.t_end = s.t_end;
+      t.first_step = static_cast<int>(i);
+      t.outcome = "done";
+      rows.push_back(t);
+      members->emplace_back();
+    }
+    SkillTiming& t = rows[r];
+    t.t_start = std::min(t.t_start, s.t_start);
+    t.t_end = std::max(t.t_end, s.t_end);
+    t.duration = t.t_end - t.t_start;
+    ++t.states;
+    (*members)[r].push_back(i);
+    if (t.ok && StepFailed(run, i)) {
+      t.ok = false;
+      t.outcome = skill ? s.name + ": " + s.fired_by : s.fired_by;
+    }
+    last_row[s.arm] = r;
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<SkillTiming> SkillTimings(const RunResult& run) {
+  std::vector<std::vector<size_t>> members;
+  return TimingRows(run, &members);
+}
+
+std::vector<ArmTiming> ArmTimings(const RunResult& run) {
+  std::vector<ArmTiming> arms;
+  for (const StepRecord& s : run.steps) {
+    if (s.arm.empty()) continue;  // a wait belongs to no arm
+    auto it =
+        std::find_if(arms.begin(), arms.end(), [&](const ArmTiming& a) { return a.arm == s.arm; });
+    if (it == arms.end()) {
+      ArmTiming a;
+      a.arm = s.arm;
+      a.t_start = s.t_start;
+      a.t_end = s.t_end;
+      arms.push_back(a);
+      it = arms.end() - 1;
+    }
+    it->t_start = std::min(it->t_start, s.t_start);
+    it->t_end = std::max(it->t_end, s.t_end);
+    it->busy += s.t_end - s.t_start;
+    ++it->steps;
+  }
+  return arms;
+}
+
+namespace {
+
+// A row of a state plot: a native step, a skill execution's heading, or one of its states.
+struct PlotRowKey {
+  std::string skill;   // "" for a native step
+  std::string name;    // the step's name; "" for a heading
+  int occurrence = 0;  // the k-th native step of this name, or the k-th execution of the skill
+  bool operator==(const PlotRowKey&) const = default;
+};
+
+struct PlotRows {
+  std::vector<PlotRowKey> rows;
+  std::vector<int> step_row;  // row of each step
+  std::vector<int> timing;    // timing row (TimingRows) of each plot row
+};
+
+PlotRows MakePlotRows(const RunResult& run, const std::vector<SkillTiming>& timings,
+                      const std::vector<std::vector<size_t>>& members, bool headings) {
+  PlotRows out;
+  out.step_row.assign(run.steps.size(), -1);
+  std::map<std::pair<std::string, std::string>, int> seen;  // (skill, name) -> occurrences
+  for (size_t t = 0; t < timings.size(); ++t) {
+    const bool skill = timings[t].kind == "skill";
+    const int occurrence = seen[{skill ? timings[t].name : "", skill ? "" : timings[t].name}]++;
+    const size_t first = out.rows.size();
+    if (skill && headings) {
+      out.rows.push_back({timings[t].name, "", occurrence});
+      out.timing.push_back(static_cast<int>(t));
+    }
+    for (size_t i : members[t]) {
+      const PlotRowKey key{skill ? timings[t].name : "", run.steps[i].name, occurrence};
+      const auto it = std::find(out.rows.begin() + static_cast<long>(first), out.rows.end(), key);
+      out.step_row[i] = static_cast<int>(it - out.rows.begin());
+      if (it == out.rows.end()) {
+        out.rows.push_back(key);
+        out.timing.push_back(static_cast<int>(t));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+StatePlotLayout WriteStatesPng(const RunResult& run, const std::string& png_path,
+                               const std::string& title) {
+  StatePlotSpec spec;
+  spec.style = StatePlotSpec::Style::kBars;
+  spec.title = title;
+  std::vector<std::string> arms;
+  auto trace_of = [&](const std::string& arm) {
+    const auto it = std::find(arms.begin(), arms.end(), arm);
+    if (it != arms.end()) return static_cast<size_t>(it - arms.begin());
+    arms.push_back(arm);
+    StateTrace tr;
+    tr.label = arm.empty() ? "(no arm)" : arm;
+    tr.rgb = kArmColors[(arms.size() - 1) % std::size(kArmColors)];
+    spec.traces.push_back(tr);
+    return arms.size() - 1;
+  };
+  std::vector<std::vector<size_t>> members;
+  const std::vector<SkillTiming> timings = TimingRows(run, &members);
+  const PlotRows rows = MakePlotRows(run, timings, members, true);
+  for (size_t r = 0; r < rows.rows.size(); ++r) {
+    const PlotRowKey& k = rows.rows[r];
+    const SkillTiming& t = timings[rows.timing[r]];
+    StateRow row;
+    row.label = k.name.empty() ? "skill " + k.skill : k.name;
+    row.heading = k.name.empty();
+    row.group = k.skill.empty() ? -1 : rows.timing[r];
+    spec.rows.push_back(row);
+    if (row.heading) {
+      StateInterval span;
+      span.row = static_cast<int>(r);
+      span.t0 = t.t_start;
+      span.t1 = t.t_end;
+      span.summary = true;
+      span.note = Fixed(t.duration, 2) + " s";
+      spec.traces[trace_of(t.arm)].intervals.push_back(span);
+    }
+  }
+  // a row's visits: one note beside a single bar, a summary beside the last of several
+  std::vector<std::vector<size_t>> visits(rows.rows.size());
+  for (size_t i = 0; i < run.steps.size(); ++i) visits[rows.step_row[i]].push_back(i);
+  for (size_t r = 0; r < visits.size(); ++r) {
+    double total = 0.0;
+    int failed = -1;
+    for (size_t i : visits[r]) {
+      total += run.steps[i].t_end - run.steps[i].t_start;
+      if (failed < 0 && StepFailed(run, i)) failed = static_cast<int>(i);
+    }
+    for (size_t v = 0; v < visits[r].size(); ++v) {
+      const StepRecord& s = run.steps[visits[r][v]];
+      StateInterval iv;
+      iv.row = static_cast<int>(r);
+      iv.t0 = s.t_start;
+      iv.t1 = s.t_end;
+      if (v + 1 == visits[r].size()) {
+        iv.alert = failed >= 0;
+        const StepRecord& why = failed >= 0 ? run.steps[failed] : s;
+        iv.note = visits[r].size() == 1
+                      ? Fixed(s.t_end - s.t_start, 2) + " s"
+                      : std::to_string(visits[r].size()) + " visits, " + Fixed(total, 2) + " s";
+        if (iv.alert || (visits[r].size() == 1 && s.kind == "skill" && !s.fired_by.empty()))
+          iv.note += "   " + why.fired_by;
+      }
+      spec.traces[trace_of(s.arm)].intervals.push_back(iv);
+    }
+  }
+  TimeMarker end;
+  end.t = run.cycle_time_s;
+  end.label = (run.success ? "cycle " : "failed at ") + Fixed(run.cycle_time_s, 2) + " s";
+  end.rgb = run.success ? 0x555555 : 0xb71c1c;
+  spec.markers.push_back(end);
+  return RenderStatePlotPng(spec, png_path);
+}
+
+StatePlotLayout WriteStateComparisonPng(const std::vector<RunResult>& runs,
+                                        const std::vector<std::string>& labels,
+                                        const std::string& png_path, const std::string& title) {
+  FC_DEMAND(labels.size() == runs.size());
+  // merge: a row missing so far goes right after the previous row of its run
+  std::vector<PlotRowKey> rows;
+  std::vector<PlotRows> run_rows;
+  for (const RunResult& run : runs) {
+    std::vector<std::vector<size_t>> members;
+    const std::vector<SkillTiming> timings = TimingRows(run, &members);
+    run_rows.push_back(MakePlotRows(run, timings, members, false));
+    size_t next = 0;
+    for (const PlotRowKey& k : run_rows.back().rows) {
+      const auto it = std::find(rows.begin(), rows.end(), k);
+      if (it != rows.end()) {
+        next = static_cast<size_t>(it - rows.begin()) + 1;
+      } else {
+        rows.insert(rows.begin() + static_cast<long>(next), k);
+        ++next;
+      }
+    }
+  }
+  StatePlotSpec spec;
+  spec.style = StatePlotSpec::Style::kSteps;
+  spec.title = title;
+  int group = -1;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    StateRow row;
+    row.label = rows[i].name;
+    if (!rows[i].skill.empty()) {
+      if (i == 0 || rows[i - 1].skill != rows[i].skill ||
+          rows[i - 1].occurrence != rows[i].occurrence)
+        ++group;
+      row.group = group;
+    }
+    spec.rows.push_back(row);
+  }
+  for (size_t r = 0; r < runs.size(); ++r) {
+    const RunResult& run = runs[r];
+    StateTrace tr;
+    tr.rgb = kRunColors[r % std::size(kRunColors)];
+    tr.label =
+        labels[r] + ": " + (run.success ? "" : "failed at ") + Fixed(run.cycle_time_s, 2) + " s";
+    for (size_t i = 0; i < run.steps.size(); ++i) {
+      const PlotRowKey& k = run_rows[r].rows[run_rows[r].step_row[i]];
+      StateInterval iv;
+      iv.row = static_cast<int>(std::find(rows.begin(), rows.end(), k) - rows.begin());
+      iv.t0 = run.steps[i].t_start;
+      iv.t1 = run.steps[i].t_end;
+      tr.intervals.push_back(iv);
+    }
+    spec.traces.push_back(tr);
+    TimeMarker end;
+    end.t = run.cycle_time_s;
+    end.label = Fixed(run.cycle_time_s, 2) + " s";
+    end.rgb = tr.rgb;
+    spec.markers.push_back(end);
+  }
+  return RenderStatePlotPng(spec, png_path);
+}
+
 std::string FailureGroup(const std::string& outcome) {
-  static const std::regex number(R"([-+]?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?)");
-  return std::regex_replace(outcome, number, "#");
+  const std::string& s = outcome;
+  const size_t n = s.size();
+  auto digit = [&](size_t i) { return i < n && std::isdigit(static_cast<unsigned char>(s[i])); };
+  auto word = [&](size_t i) {
+    return i < n && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_');
+  };
+  // a number starts after neither a word character nor a joiner ('-', '.', '+') that follows
+  // one: the digits of "f1", "y-search2" or "v1.2" belong to a name
+  auto may_start = [&](size_t i) {
+    if (i == 0) return true;
+    if (word(i - 1)) return false;
+    const char c = s[i - 1];
+    return !((c == '-' || c == '.' || c == '+') && i >= 2 && word(i - 2));
+  };
+  std::string out;
+  size_t i = 0;
+  while (i < n) {
+    size_t k = i;
+    if (s[k] == '-' || s[k] == '+') ++k;
+    size_t digits = 0;
+    for (; digit(k); ++k) ++digits;
+    if (k < n && s[k] == '.' && digit(k + 1))
+      for (++k; digit(k); ++k) ++digits;
+    if (digits == 0 || !may_start(i) || (k < n && s[k] == '_')) {
+      out += s[i++];
+      continue;
+    }
+    if (k < n && (s[k] == 'e' || s[k] == 'E')) {  // exponent
+      size_t e = k + 1;
+      if (e < n && (s[e] == '-' || s[e] == '+')) ++e;
+      if (digit(e)) {
+        while (digit(e)) ++e;
+        k = e;
+      }
+    }
+    out += '#';
+    i = k;
+  }
+  return out;
 }
 
 TrialsSummary SummarizeTrials(const std::vector<RunResult>& runs) {
   TrialsSummary s;
   s.trials = static_cast<int>(runs.size());
-  std::map<std::string, int> reasons;
+  std::map<std::string, FailureGroupStats> groups;
   for (const RunResult& r : runs) {
     if (r.success) {
       ++s.successes;
       s.cycle_times.push_back(r.cycle_time_s);
     } else {
-      ++reasons[FailureGroup(r.outcome)];
+      FailureGroupStats& g = groups[FailureGroup(r.outcome)];
+      if (g.count++ == 0) g.example = r.outcome;
+      g.seeds.push_back(r.seed);
     }
     if (!r.criteria.empty()) s.seat_errors.push_back(r.criteria[0].position_error);
   }
@@ -216,15 +584,24 @@ TrialsSummary SummarizeTrials(const std::vector<RunResult>& runs) {
     for (double x : c) v += (x - s.cycle_mean) * (x - s.cycle_mean);
     s.cycle_std = c.size() > 1 ? std::sqrt(v / (c.size() - 1)) : 0.0;
   }
-  s.failure_reasons.assign(reasons.begin(), reasons.end());
-  std::stable_sort(s.failure_reasons.begin(), s.failure_reasons.end(),
-                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  for (auto& [reason, g] : groups) {
+    g.reason = reason;
+    s.failure_reasons.push_back(std::move(g));
+  }
+  // the map gave them sorted by reason: ties keep that order
+  std::stable_sort(
+      s.failure_reasons.begin(), s.failure_reasons.end(),
+      [](const FailureGroupStats& a, const FailureGroupStats& b) { return a.count > b.count; });
   return s;
 }
 
-void WriteTrialsReport(const Project& project, const std::vector<RunResult>& runs,
-                       const TrialsSummary& s, const std::string& dir) {
+TrialsReportFiles WriteTrialsReport(const Project& project, const std::vector<RunResult>& runs,
+                                    const TrialsSummary& s, const std::string& dir) {
   fs::create_directories(dir);
+  TrialsReportFiles files;
+  files.json = (fs::path(dir) / "report.json").string();
+  files.png = (fs::path(dir) / "trials.png").string();
+  files.html = (fs::path(dir) / "report.html").string();
   json j = ReportHeader(project);
   j["trials"] = s.trials;
   j["successes"] = s.successes;
@@ -234,7 +611,9 @@ void WriteTrialsReport(const Project& project, const std::vector<RunResult>& run
                        {"median", s.cycle_median}, {"max", s.cycle_max},
                        {"values", s.cycle_times}};
   json reasons = json::array();
-  for (const auto& [why, n] : s.failure_reasons) reasons.push_back({{"reason", why}, {"count", n}});
+  for (const FailureGroupStats& g : s.failure_reasons)
+    reasons.push_back(
+        {{"reason", g.reason}, {"count", g.count}, {"seeds", g.seeds}, {"example", g.example}});
   j["failure_reasons"] = reasons;
   json table = json::array();
   for (const RunResult& r : runs) {
@@ -243,11 +622,13 @@ void WriteTrialsReport(const Project& project, const std::vector<RunResult>& run
               {"outcome", r.outcome},
               {"cycle_time_s", r.cycle_time_s},
               {"peak_contact_force_N", r.peak_contact_force}};
+    if (!r.success) e["failure_group"] = FailureGroup(r.outcome);
     if (!r.criteria.empty()) e["seat_error_m"] = r.criteria[0].position_error;
     table.push_back(e);
   }
   j["runs"] = table;
-  WriteText((fs::path(dir) / "report.json").string(), j.dump(2) + "\n");
+  j["files"] = {"report.json", "trials.png", "report.html"};
+  WriteText(files.json, j.dump(2) + "\n");
 
   PlotSpec spec;
   spec.title = project.name + " - " + std::to_string(s.successes) + "/" +
@@ -291,7 +672,13 @@ void WriteTrialsReport(const Project& project, const std::vector<RunResult>& run
     }
     spec.panels.push_back(seat);
   }
-  RenderPlotPng(spec, (fs::path(dir) / "trials.png").string());
+  RenderPlotPng(spec, files.png);
+  WriteText(files.html,
+            TrialsReportHtml(project, runs, s,
+                             {{"Cycle time of each trial (failed ones in red) and the seat error "
+                               "against its tolerance.",
+                               files.png}}));
+  return files;
 }
 
 }  // namespace fc

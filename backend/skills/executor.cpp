@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <random>
 
 #include "backend/control/itasc.h"
+#include "backend/estimation/grasp_offset_kalman.h"
 #include "station/errors.h"
 
 namespace fc {
@@ -71,6 +74,11 @@ class Run {
   int log_arm_ = 0;
   int log_sensor_ = -1;
   std::vector<int> sensor_arm_;  // per sensor: the cell arm a wrist sensor rides on, or -1
+  // Per arm: the last MoveL target and tool, and at a grip the nominal pose of the part in the
+  // flange (when the target was a frame on that part) -- for the grasp-estimate truth in
+  // reports only.
+  std::map<int, std::pair<std::string, std::string>> last_target_;
+  std::map<int, std::pair<std::string, Isometry3>> nominal_grasp_;
   const ItascController* active_ctrl_ = nullptr;
 };
 
@@ -158,6 +166,7 @@ bool Run::Native(const Instruction& in) {
         break;
       }
       case Instruction::Kind::kMoveL:
+        last_target_[a] = {in.target, in.tool};
         data_.MoveL(a, p_.station.NominalFramePose(in.target), p_.station.FindTool(in.tool)->X_ET,
                     in.speed, in.rot_speed);
         while (!data_.MotionDone(a))
@@ -174,8 +183,15 @@ bool Run::Native(const Instruction& in) {
           Fail("grip " + in.part + ": the part is not between the fingers");
           return false;
         }
+        if (const auto it = last_target_.find(a); it != last_target_.end()) {
+          const FrameSpec* f = p_.station.FindFrame(it->second.first);
+          const ToolSpec* t = p_.station.FindTool(it->second.second);
+          if (f != nullptr && t != nullptr && f->attached_to == in.part)
+            nominal_grasp_[a] = {in.part, t->X_ET * f->X_AF.inverse()};  // X_E_P nominal
+        }
         break;
       case Instruction::Kind::kRelease:
+        nominal_grasp_.erase(a);
         data_.Release(a);
         TickAndLog();
         while (!data_.GripperSettled(a))
@@ -215,6 +231,7 @@ bool Run::Skill(const Instruction& in) {
   const double h = cell_->sample_time();
   Vector6 y_start = Vector6::Zero();
   KinematicChain chain_prev;
+  std::map<std::string, Isometry3> tool_estimate;  // tools corrected by a grasp estimate
   bool first = true;
   StateMonitor monitor;
   monitor.Start();
@@ -225,7 +242,8 @@ bool Run::Skill(const Instruction& in) {
     const SkillState& st = sm.states[si];
     KinematicChain chain;
     chain.X_WO1 = ca.X_WB * st.X_RF1;
-    chain.X_EF2 = st.X_ET;
+    const auto est = tool_estimate.find(st.tool);
+    chain.X_EF2 = est != tool_estimate.end() ? est->second : st.X_ET;
     ctrl.SetChain(chain);
     if (first || !chain.X_WO1.isApprox(chain_prev.X_WO1) || !chain.X_EF2.isApprox(chain_prev.X_EF2)) {
       ctrl.Reset(data_.ReadArm(a).q, first ? q_ref : ctrl.q_ref());
@@ -240,14 +258,88 @@ bool Run::Skill(const Instruction& in) {
     result_.steps.back().threshold = st.threshold;
     result_.steps.back().search_output = st.search_output;
     monitor.Enter(data_.time(), ctrl.y().data());
+    const Vector6 y_enter = ctrl.y();
+    // Learned search (thesis 4.3): the first learning velocity output of the state.
+    int learn_out = -1;
+    for (int i = 0; i < 6 && learn_out < 0; ++i)
+      if (st.outputs[i].kind == OutputSpec::Kind::kVelocity && st.outputs[i].learn) learn_out = i;
+    const std::string learn_key = sm.name + "/" + st.name;
+    std::optional<SearchSchedule> schedule;
+    if (learn_out >= 0 && o_.learning != nullptr)
+      schedule = o_.learning->Schedule(learn_key, st.outputs[learn_out].value);
+    double commanded_speed = st.outputs[learn_out < 0 ? 0 : learn_out].value;
+    // Grasp-offset estimation (thesis 4.3, (4.2)-(4.12)) during this state.
+    std::optional<GraspOffsetKalman> kf;
+    Eigen::Vector2d s_true = Eigen::Vector2d::Constant(kNaN);
+    if (st.estimate_grasp) {
+      GraspOffsetKalmanParams kp;
+      kp.s0 = GraspOffsetOf(ctrl.chain().X_EF2);
+      kp.h = h;
+      kf.emplace(kp);
+      if (const auto it = nominal_grasp_.find(a); it != nominal_grasp_.end()) {
+        const Isometry3 X_EP_true =
+            data_.TrueFlangePose(a).inverse() * data_.TruePartPose(it->second.first);
+        s_true = GraspOffsetOf(X_EP_true * it->second.second.inverse() * ctrl.chain().X_EF2);
+      }
+    }
+    bool grasp_applied = false;
+    bool rebase = false;
     while (true) {
       const ArmMeasurement& m = data_.ReadArm(a);
       const FtMeasurement& f = data_.ReadFt(sensor);
+      if (schedule) {
+        const double d = std::abs(ctrl.y()[learn_out] - y_enter[learn_out]);
+        const double v = schedule->SearchSpeedAt(d);
+        if (v != commanded_speed) {
+          ConstraintSpec6 c = ctrl.constraint(learn_out);
+          c.yd_ref = v;
+          c.v_max = std::abs(schedule->fast_speed()) * 1.01;
+          ctrl.SetConstraint(learn_out, c);
+          commanded_speed = v;
+        }
+      }
       ctrl.Tick(m.q, m.qd, f.F_S_S, SensorPose(sensor), h);
       data_.CommandArm(a, ctrl.q_ref(), ctrl.qd_ref(), ArmVector::Zero(m.q.size()));
       if (!TickAndLog()) {
         ok = false;
         break;
+      }
+      if (kf && !grasp_applied) {
+        // Measurements the robot gives: the flange twist from the measured joints, in f2.
+        ArmJacobian J;
+        Isometry3 X_BE;
+        ArmJacobianAt(rm, ca.chain, m.q, Isometry3::Identity(), &J, &X_BE);
+        const Vector6 V_BE_B = J * m.qd;
+        const Matrix3 R_BF2 = X_BE.linear() * ctrl.chain().X_EF2.linear();
+        const Vector3 w_F2 = R_BF2.transpose() * V_BE_B.tail<3>();
+        kf->Predict();
+        kf->Update(w_F2.x(), R_BF2.transpose() * V_BE_B.head<3>());
+        GraspEstimateSample g;
+        g.t = data_.time();
+        g.s_hat = kf->estimate();
+        g.s_control = kf->control_estimate();
+        g.sigma = kf->covariance().diagonal().cwiseSqrt();
+        g.s_true = s_true;
+        g.converged = kf->converged();
+        result_.grasp_estimates.push_back(g);
+        if (kf->converged() && !grasp_applied) {
+          // The converged estimate replaces the nominal tool for the rest of the skill (the
+          // uncertainty coordinates fed back, thesis 4.2); held outputs are re-based.
+          KinematicChain c = ctrl.chain();
+          c.X_EF2 = WithGraspOffset(c.X_EF2, kf->control_estimate());
+          ctrl.SetChain(c);
+          tool_estimate[st.tool] = c.X_EF2;
+          chain_prev = c;
+          grasp_applied = true;
+          rebase = true;  // after the next model update
+        }
+      } else if (rebase) {
+        // Held outputs keep the place they had, now in the corrected chain's coordinates.
+        for (int i = 0; i < 6; ++i)
+          if (st.outputs[i].kind == OutputSpec::Kind::kHold)
+            ctrl.SetConstraint(i, sm.Constraint(si, i, ctrl.y()[i]));
+        y_start.tail<3>() = ctrl.y().tail<3>();
+        rebase = false;
       }
       MonitorInput mi;
       mi.t = data_.time();
@@ -257,6 +349,12 @@ bool Run::Skill(const Instruction& in) {
       const TransitionCheck c = monitor.Check(sm, si, mi);
       if (c.result == TransitionCheck::Result::kStay) continue;
       EndStep(c.reason, c.signal);
+      if (learn_out >= 0 && (c.result == TransitionCheck::Result::kNext ||
+                             c.result == TransitionCheck::Result::kDone)) {
+        const double d = std::abs(ctrl.y()[learn_out] - y_enter[learn_out]);
+        result_.learned_searches.push_back({learn_key, d, schedule && schedule->learned()});
+        if (o_.learning != nullptr) o_.learning->Record(learn_key, d);
+      }
       if (c.result == TransitionCheck::Result::kNext) {
         si = c.next_state;
         if (++transitions > kMaxSkillTransitions) {

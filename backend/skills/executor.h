@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "backend/estimation/search_learning.h"
 #include "backend/skills/program.h"
 #include "backend/sim/sim_cell.h"
 
@@ -18,6 +20,21 @@ struct RunOptions {
   double max_time = 120.0;            // [s] of simulated time
   bool randomize_parts = true;        // draw part poses from their uncertainty
   SimOptions sim;
+  // Learned search speeds (thesis 4.3): when set, states with <velocity learn="true"> search
+  // fast where no contact is expected and record where the contact came. Runs that share
+  // it must run one after the other.
+  SearchLearning* learning = nullptr;
+};
+
+// One sample of the grasp-offset Kalman filter (thesis 4.3, Fig. 4.4), in a state with
+// estimate_grasp="true". s = [y_u, z_u]: the flange origin o2 seen from f2, in f2 [m].
+struct GraspEstimateSample {
+  double t = 0.0;
+  Eigen::Vector2d s_hat = Eigen::Vector2d::Zero();      // filter estimate
+  Eigen::Vector2d s_control = Eigen::Vector2d::Zero();  // used for control
+  Eigen::Vector2d sigma = Eigen::Vector2d::Zero();      // sqrt(diag P)
+  Eigen::Vector2d s_true = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  bool converged = false;
 };
 
 // One executed step: a native instruction or one state of a skill.
@@ -66,6 +83,15 @@ struct RunResult {
   std::vector<CriterionResult> criteria;
   std::vector<RunSample> samples;
   std::vector<std::pair<std::string, Isometry3>> initial_part_poses;  // drawn truth
+  std::vector<GraspEstimateSample> grasp_estimates;   // states with estimate_grasp
+  // Learned searches used in this run: key "skill/state", the distance to the contact [m],
+  // and whether the fast schedule was active.
+  struct LearnedSearch {
+    std::string key;
+    double distance = 0.0;
+    bool fast = false;
+  };
+  std::vector<LearnedSearch> learned_searches;
 };
 
 using ProgressFn = std::function<void(double sim_time)>;

@@ -238,3 +238,104 @@ TEST(Plot, MarkerSeriesDrawsDotsEvenForOneSample) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+// Three rows: two bars of one colour, one of another; a marker at the end.
+StatePlotSpec MakeStateSpec() {
+  StatePlotSpec spec;
+  spec.title = "state sequence";
+  spec.rows = {{"approach", false, -1}, {"skill insert", true, 0}, {"search", false, 0}};
+  StateTrace a{"arm a", 0x1f77b4, {}};
+  a.intervals = {{0, 0.0, 2.0, "2.00 s", false, false}, {2, 2.0, 5.0, "3.00 s", true, false}};
+  StateTrace b{"arm b", 0xff7f0e, {}};
+  b.intervals = {{1, 2.0, 5.0, "", false, true}};
+  spec.traces = {a, b};
+  spec.markers = {{"cycle 5.00 s", 5.0, 0x555555}};
+  return spec;
+}
+
+TEST(StatePlot, BarsFillTheirRowsOverTheirTimes) {
+  const StatePlotSpec spec = MakeStateSpec();
+  const std::string path = TempPath("states.png");
+  const StatePlotLayout L = RenderStatePlotPng(spec, path);
+  const PngPixels img = LoadPngPixels(path);
+  EXPECT_EQ(img.width, spec.width);
+  EXPECT_EQ(img.height, L.height);
+  ASSERT_EQ(L.row_y.size(), 3u);
+  EXPECT_LT(L.plot_left, L.XOf(0.0) + 0.5);
+  EXPECT_LE(L.t_lo, 0.0);
+  EXPECT_GE(L.t_hi, 5.0);
+  // rows top to bottom, inside the plot area
+  EXPECT_GT(L.row_y[0], L.plot_top);
+  EXPECT_LT(L.row_y[0], L.row_y[1]);
+  EXPECT_LT(L.row_y[2], L.plot_bottom);
+  auto at = [&](double t, int row) {
+    return img.At(static_cast<int>(L.XOf(t)), static_cast<int>(L.row_y[row]));
+  };
+  EXPECT_EQ(at(1.0, 0), 0xff1f77b4u);
+  EXPECT_EQ(at(3.5, 2), 0xff1f77b4u);
+  EXPECT_NE(at(3.5, 0), 0xff1f77b4u);  // row 0 ends at 2 s
+  EXPECT_NE(at(1.0, 2), 0xff1f77b4u);  // row 2 starts at 2 s
+  // a summary bar is a light tone of its colour, not the colour itself
+  const uint32_t light = at(3.5, 1);
+  EXPECT_NE(light, 0xffff7f0eu);
+  for (int shift : {16, 8, 0})  // every channel lighter (towards white)
+    EXPECT_GE((light >> shift) & 0xff, (0xff7f0eu >> shift) & 0xff) << std::hex << light;
+  EXPECT_GT((light >> 16) & 0xff, light & 0xff) << std::hex << light;  // still orange
+  EXPECT_GT(light & 0xff, 0x0eu + 60);
+  // the alert note is red text somewhere right of or left of its bar
+  int red = 0;
+  for (uint32_t c : img.argb) {
+    const int r = (c >> 16) & 0xff, g = (c >> 8) & 0xff, b = c & 0xff;
+    red += r > 150 && g < 80 && b < 80;
+  }
+  EXPECT_GT(red, 10);
+  EXPECT_GT(img.DistinctColors(), 100);
+}
+
+TEST(StatePlot, StepLinesJoinTheirLevels) {
+  StatePlotSpec spec;
+  spec.style = StatePlotSpec::Style::kSteps;
+  spec.rows = {{"a", false, -1}, {"b", false, -1}, {"c", false, -1}};
+  StateTrace run{"run", 0xd62728, {}};
+  run.intervals = {{0, 0.0, 1.0, "", false, false},
+                   {1, 1.0, 2.0, "", false, false},
+                   {2, 2.5, 4.0, "", false, false}};  // holds b until c starts
+  spec.traces = {run};
+  const std::string path = TempPath("steps.png");
+  const StatePlotLayout L = RenderStatePlotPng(spec, path);
+  const PngPixels img = LoadPngPixels(path);
+  auto at = [&](double t, double y) {
+    return img.At(static_cast<int>(L.XOf(t)), static_cast<int>(y));
+  };
+  EXPECT_EQ(at(0.5, L.row_y[0]), 0xffd62728u);
+  EXPECT_EQ(at(2.25, L.row_y[1]), 0xffd62728u);  // level held over the gap
+  EXPECT_EQ(at(3.0, L.row_y[2]), 0xffd62728u);
+  EXPECT_EQ(at(1.0, 0.5 * (L.row_y[0] + L.row_y[1])), 0xffd62728u);  // the vertical step
+  EXPECT_NE(at(3.0, L.row_y[0]), 0xffd62728u);
+}
+
+TEST(StatePlot, DeterministicAndRobustToEmptyAndBadInput) {
+  const StatePlotSpec spec = MakeStateSpec();
+  const std::string p1 = TempPath("sdet1.png"), p2 = TempPath("sdet2.png");
+  RenderStatePlotPng(spec, p1);
+  RenderStatePlotPng(spec, p2);
+  EXPECT_TRUE(ReadBytes(p1) == ReadBytes(p2));
+  StatePlotSpec empty;
+  const StatePlotLayout L = RenderStatePlotPng(empty, p1);
+  EXPECT_EQ(LoadPngPixels(p1).height, L.height);
+  StatePlotSpec fixed = spec;
+  fixed.height = 700;
+  EXPECT_EQ(RenderStatePlotPng(fixed, p1).height, 700);
+  EXPECT_EQ(LoadPngPixels(p1).height, 700);
+  StatePlotSpec bad = spec;
+  bad.traces[0].intervals[0].row = 3;
+  EXPECT_THROW(RenderStatePlotPng(bad, p1), InternalError);
+  EXPECT_THROW(RenderStatePlotPng(spec, "/nonexistent-fc-dir/s.png"), std::runtime_error);
+  EXPECT_FALSE(fs::exists(p1 + ".tmp"));
+}
+
+}  // namespace
+}  // namespace fc
