@@ -2,7 +2,7 @@
 <project version="1" name="snapfit-yumi">
   <description>YuMi's left arm picks the switch from its tray with native moves and snaps it into
   the slot of the bottom box clamped on the table F/T sensor with the seven-state snapfit skill
-  of thesis 3.2 (Fig. 3.4/3.5). The box's place varies by +-1.5 mm and +-1 degree.</description>
+  of thesis 3.2 (Fig. 3.4/3.5). The box's place varies by +-1.5 mm and +-0.3 degree.</description>
   <station file="station.xml"/>
   <program>
     <movej arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.5"/>

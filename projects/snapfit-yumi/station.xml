@@ -4,12 +4,12 @@
      table top z = 0. Units: metres, kilograms, degrees (rpy_deg, R = Rz Ry Rx).
 
      The bottom box (60 x 70 x 30 mm) has a pocket slot 10.8 mm wide, 31 mm long and 16 mm
-     deep; a 4 mm guide rail on the top continues the slot's -x wall forward, so a search in -x
-     on the top surface in front of the slot lines the switch up with the slot. Two plastic
+     deep; a 4 mm guide rail on the top, flush with the slot's -x wall, ends 3 mm before the slot:
+     a search in -x on the top surface in front of the slot lines the switch up with the slot. Two plastic
      lips on the slot's long walls (spring-loaded latches, r = 1.5 mm, 5 N/mm, 2 N preload) snap into the
      switch's side groove when it is pushed home: the snap is a real force transient.
 
-     The switch (10 x 30 x 20 mm) is three blocks: a 4.5 mm lower band, a 3 mm groove band
+     The switch (10 x 30 x 20 mm) is three blocks: a 4.5 mm lower band, a 4 mm groove band
      0.7 mm narrower on each side, and the upper band the gripper holds. -->
 <station version="1">
   <material name="table" stiffness="0" damping="0" friction="0.5"/>
@@ -24,23 +24,27 @@
 
   <!-- fixture frame: the box's bottom centre; the slot runs along y -->
   <fixture name="bottom_box" mount="table_ft" material="box_clamped" xyz="0 0 0" rpy_deg="0 0 0">
+    <!-- base, the front slab (one box under the whole landing area: no seams to slide
+         over), the slot's side walls and its far end -->
     <box size="0.06 0.07 0.014" xyz="0 0 0.007" rgba="0.78 0.78 0.8 1"/>
-    <box size="0.0246 0.07 0.016" xyz="-0.0177 0 0.022" rgba="0.78 0.78 0.8 1"/>
-    <box size="0.0246 0.07 0.016" xyz="0.0177 0 0.022" rgba="0.78 0.78 0.8 1"/>
-    <box size="0.0108 0.0195 0.016" xyz="0 -0.02525 0.022" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.06 0.0195 0.016" xyz="0 -0.02525 0.022" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.0246 0.0505 0.016" xyz="-0.0177 0.00975 0.022" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.0246 0.0505 0.016" xyz="0.0177 0.00975 0.022" rgba="0.78 0.78 0.8 1"/>
     <box size="0.0108 0.0195 0.016" xyz="0 0.02525 0.022" rgba="0.78 0.78 0.8 1"/>
-    <box size="0.0096 0.0195 0.004" xyz="-0.0102 -0.02525 0.032" rgba="0.6 0.62 0.66 1"/>
-    <!-- lips near the slot's near end, 10 mm below the top, reaching 0.7 mm into the slot -->
-    <latch name="lip_px" xyz="0.0062 -0.008 0.02" rpy_deg="0 0 0" axis="-1 0 0"
+    <!-- the guide rail stops 3 mm before the slot: a switch sliding off the rail's face onto
+         the slot's coplanar wall would ride over a seam between two boxes -->
+    <box size="0.0096 0.0165 0.004" xyz="-0.0102 -0.02675 0.032" rgba="0.6 0.62 0.66 1"/>
+    <!-- lips near the slot's near end, 9.5 mm below the top, reaching 0.7 mm into the slot -->
+    <latch name="lip_px" xyz="0.0062 -0.008 0.0205" rpy_deg="0 0 0" axis="-1 0 0"
            stiffness="5000" damping="2" preload="2" travel="0.002" mass="0.001">
       <capsule radius="0.0015" length="0.008" rpy_deg="90 0 0" rgba="0.95 0.85 0.3 1"/>
     </latch>
-    <latch name="lip_mx" xyz="-0.0062 -0.008 0.02" rpy_deg="0 0 0" axis="1 0 0"
+    <latch name="lip_mx" xyz="-0.0062 -0.008 0.0205" rpy_deg="0 0 0" axis="1 0 0"
            stiffness="5000" damping="2" preload="2" travel="0.002" mass="0.001">
       <capsule radius="0.0015" length="0.008" rpy_deg="90 0 0" rgba="0.95 0.85 0.3 1"/>
     </latch>
-    <!-- clamped by hand: its place varies by +-1.5 mm and +-1 degree from part to part -->
-    <uncertainty xyz="0.0015 0.0015 0" rpy_deg="0 0 1"/>
+    <!-- clamped against a stop: its place varies by +-1.5 mm and +-0.3 degree -->
+    <uncertainty xyz="0.0015 0.0015 0" rpy_deg="0 0 0.3"/>
   </fixture>
 
   <!-- switch tray: walls around a 14 x 34 mm pocket -->
@@ -54,8 +58,8 @@
   <!-- switch frame: its centre; it stands in the tray with its length along y -->
   <part name="switch" mass="0.02" material="abs" xyz="0.34 0.22 0.0101" rpy_deg="0 0 0">
     <box size="0.01 0.03 0.0045" xyz="0 0 -0.00775" rgba="0.25 0.25 0.27 1"/>
-    <box size="0.0086 0.03 0.003" xyz="0 0 -0.004" rgba="0.2 0.2 0.22 1"/>
-    <box size="0.01 0.03 0.0125" xyz="0 0 0.00375" rgba="0.25 0.25 0.27 1"/>
+    <box size="0.0086 0.03 0.004" xyz="0 0 -0.0035" rgba="0.2 0.2 0.22 1"/>
+    <box size="0.01 0.03 0.0115" xyz="0 0 0.00425" rgba="0.25 0.25 0.27 1"/>
     <uncertainty xyz="0.001 0.001 0" rpy_deg="0 0 1"/>
   </part>
 

@@ -27,19 +27,27 @@
   <state id="x-search" frame="f1" tool="tip" timeout="4">
     <velocity dir="x" value="-10" unit="mm/s" learn="true"/>
     <force dir="z" value="3" unit="N" impedance="press"/>
-    <transition to="y-search"><force dir="x" ge="3" unit="N"/></transition>
+    <transition to="x-release"><force dir="x" ge="3" unit="N"/></transition>
   </state>
-  <!-- 4: slide along the rail into the slot until the leading end meets the far end; the
-       threshold is above the sliding friction of the two pressing forces -->
+  <!-- 3b: let go of the rail (x force to zero) so that the pressed fixture springs back
+       before x is held for the slide into the slot (0.8 mm wider than the switch) -->
+  <state id="x-release" frame="f1" tool="tip" timeout="1">
+    <force dir="x" value="0" unit="N" impedance="side"/>
+    <force dir="z" value="2" unit="N" impedance="press"/>
+    <transition to="y-search"><time ge="0.2" unit="s"/></transition>
+  </state>
+  <!-- 4: slide into the slot, x held where the rail put it, until the leading end meets the
+       far end; the threshold is above the sliding friction of the pressing force -->
   <state id="y-search" frame="f1" tool="tip" timeout="5">
     <velocity dir="y" value="20" unit="mm/s" learn="true"/>
     <force dir="z" value="2" unit="N" impedance="press"/>
-    <force dir="x" value="1" unit="N" impedance="side"/>
     <transition to="rotate"><force dir="y" le="-6" unit="N"/></transition>
   </state>
   <!-- 5: turn around the contact (f2) until the trailing end lands on the lips; the y force
-       holds the leading end against the far end, a torque about the contact -->
-  <state id="rotate" frame="f1" tool="tip" timeout="4" estimate_grasp="true">
+       holds the leading end against the far end, a torque about the contact. (No grasp
+       estimate here: the leading end touches only the far end, so the contact is not held
+       in z as the filter's model (4.1) needs; projects/grasp-estimation-irb140 does that.) -->
+  <state id="rotate" frame="f1" tool="tip" timeout="4">
     <velocity dir="rx" value="20" unit="deg/s"/>
     <force dir="x" value="1" unit="N" impedance="side"/>
     <force dir="y" value="-2" unit="N" impedance="side"/>
@@ -64,6 +72,13 @@
     <position dir="rx" value="0" unit="deg"/>
     <force dir="x" value="0" unit="N" impedance="side"/>
     <force dir="y" value="-1" unit="N" impedance="side"/>
-    <transition to="done"><position dir="z" le="-15.6" unit="mm"/></transition>
+    <transition to="relax"><position dir="z" le="-15.6" unit="mm"/></transition>
+  </state>
+  <!-- hand-over: let go of the pressing force before the native controller takes over -->
+  <state id="relax" frame="f1" tool="tip" timeout="1">
+    <force dir="z" value="0.5" unit="N" impedance="snap"/>
+    <force dir="x" value="0" unit="N" impedance="side"/>
+    <force dir="y" value="0" unit="N" impedance="side"/>
+    <transition to="done"><time ge="0.15" unit="s"/></transition>
   </state>
 </skill>
