@@ -15,6 +15,8 @@
 #include "backend/service/report.h"
 #include "backend/skills/program.h"
 #include "backend/skills/skill_spec.h"
+#include "backend/skills/state_machine.h"
+#include "station/xml_util.h"
 #include "forcecell/version.h"
 #include "station/errors.h"
 
@@ -44,14 +46,65 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
+// Learned search speeds persisted in a file (thesis 4.3): loaded when it exists.
+fc::SearchLearning LoadLearning(const std::string& path) {
+  if (path.empty() || !fs::exists(path)) return fc::SearchLearning();
+  return fc::SearchLearning::Load(path);
+}
+
+// Trials one after the other with learning: the first run searches at the nominal speeds,
+// later runs fast where no contact is expected. Writes learning.png (thesis Fig. 4.3).
+void ReportLearning(const fc::Project& project, const std::shared_ptr<const fc::SimCell>& cell,
+                    const std::vector<fc::RunResult>& runs, fc::SearchLearning* learning,
+                    const std::string& out) {
+  int first_fast = -1;
+  for (size_t i = 0; i < runs.size() && first_fast < 0; ++i)
+    for (const auto& l : runs[i].learned_searches)
+      if (l.fast) first_fast = static_cast<int>(i);
+  if (first_fast < 0) {
+    std::cout << "learning: no run searched fast yet (each search needs "
+              << fc::SearchScheduleParams().min_executions << " recorded contacts)\n";
+    return;
+  }
+  // The first trial again, now with what was learned: the same seed, so the same part poses.
+  const fc::RunResult& before = runs.front();
+  fc::RunOptions o;
+  o.seed = before.seed;
+  o.learning = learning;
+  const fc::RunResult after = fc::RunProject(project, cell, o);
+  std::cout << "learning: seed " << before.seed << " again with the learned searches: "
+            << after.outcome << ", cycle time " << after.cycle_time_s << " s (was "
+            << before.cycle_time_s << " s)\n";
+  fc::WriteStateComparisonPng(
+      {before, after},
+      {"without learning (seed " + std::to_string(before.seed) + ")",
+       "with learning (seed " + std::to_string(after.seed) + ", after " +
+           std::to_string(runs.size()) + " runs)"},
+      (fs::path(out) / "learning.png").string(), project.name + ": state sequence with and without learning");
+  double sum = 0.0;
+  int n = 0;
+  for (size_t i = first_fast; i < runs.size(); ++i)
+    if (runs[i].success) {
+      sum += runs[i].cycle_time_s;
+      ++n;
+    }
+  std::cout << "learning: cycle time " << before.cycle_time_s << " s in the first trial, "
+            << (n ? sum / n : 0.0) << " s mean over the " << n
+            << " successful runs with learned searches (from trial " << first_fast + 1 << ")\n"
+            << "learning plot: " << (fs::path(out) / "learning.png").string() << "\n";
+}
+
 int RunCommand(const std::string& project_path, const std::string& out, uint64_t seed, int trials,
-               int jobs) {
+               int jobs, const std::string& learn_path) {
   const fc::Project project = fc::LoadProject(project_path);
   const auto cell = fc::SimCell::Create(project.station);
+  fc::SearchLearning learning = LoadLearning(learn_path);
   if (trials <= 0) {
     fc::RunOptions o;
     o.seed = seed;
+    if (!learn_path.empty()) o.learning = &learning;
     const fc::RunResult r = fc::RunProject(project, cell, o);
+    if (!learn_path.empty()) learning.Save(learn_path);
     const fc::ReportFiles f = fc::WriteRunReport(project, r, out);
     std::cout << project.name << " seed " << seed << ": " << r.outcome << ", cycle time "
               << r.cycle_time_s << " s, peak F/T force " << r.peak_contact_force << " N\n";
@@ -68,10 +121,13 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
   bar.Update(0, "trials");
   std::mutex error_mutex;
   std::string error;
+  // Learning makes each trial depend on the ones before: they run in order.
+  if (!learn_path.empty()) jobs = 1;
   auto worker = [&] {
     for (int i = next++; i < trials; i = next++) {
       fc::RunOptions o;
       o.seed = seed + i;
+      if (!learn_path.empty()) o.learning = &learning;
       try {
         runs[i] = fc::RunProject(project, cell, o);
       } catch (const std::exception& e) {
@@ -96,11 +152,24 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
             << s.cycle_min << ", max " << s.cycle_max << ")\n";
   for (const fc::FailureGroupStats& g : s.failure_reasons)
     std::cout << "  " << g.count << " x " << g.reason << "\n";
+  if (!learn_path.empty()) {
+    ReportLearning(project, cell, runs, &learning, out);
+    learning.Save(learn_path);
+  }
   std::cout << "report: " << files.html << "\n";
   return s.successes == s.trials ? kExitOk : kExitTaskFailed;
 }
 
 int ValidateCommand(const std::string& file) {
+  if (fs::exists(file) && fc::xmlio::ReadFile(file).find("<skill ") != std::string::npos) {
+    // forcecell's state-machine format: the first problem is an InputError (main reports it).
+    const fc::StateMachine sm = fc::LoadStateMachineSkill(file);
+    size_t transitions = 0;
+    for (const fc::SkillState& st : sm.states) transitions += st.transitions.size();
+    std::cout << file << ": ok (" << sm.states.size() << " states, " << transitions
+              << " transitions)\n";
+    return kExitOk;
+  }
   const fc::SkillParseResult r = fc::ParseSkillSpecFile(file);
   if (r.diagnostics.empty()) {
     std::cout << file << ": ok (" << r.spec->actions.size() << " actions, "
@@ -131,6 +200,10 @@ int main(int argc, char** argv) {
   run->add_option("--trials", trials, "Run N seeded trials and report the success rate")
       ->check(CLI::PositiveNumber);
   run->add_option("--jobs", jobs, "Trials run in parallel")->check(CLI::PositiveNumber);
+  std::string learn_path;
+  run->add_option("--learn", learn_path,
+                  "Learned search speeds (thesis 4.3): read from FILE when it exists, updated "
+                  "with every run's contacts and written back; trials run in order");
 
   std::string skill_file;
   CLI::App* skill = app.add_subcommand("skill", "Skill specification tools");
@@ -145,7 +218,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
-    if (run->parsed()) return RunCommand(project, out, seed, trials, jobs);
+    if (run->parsed()) return RunCommand(project, out, seed, trials, jobs, learn_path);
     if (validate->parsed()) return ValidateCommand(skill_file);
   } catch (const fc::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -60,7 +60,7 @@
   </state>
   <!-- 6: level the switch and lower it onto the lips; x free so the lips centre it -->
   <state id="seat" frame="f1" tool="tip" timeout="3">
-    <velocity dir="z" value="-5" unit="mm/s"/>
+    <velocity dir="z" value="-10" unit="mm/s"/>
     <position dir="rx" value="0" unit="deg"/>
     <force dir="x" value="0" unit="N" impedance="side"/>
     <force dir="y" value="-1" unit="N" impedance="side"/>

@@ -1,0 +1,139 @@
+// End-to-end: the snapfit stock projects (thesis 3.2, 3.5, 4.4) run headless on YuMi and the
+// IRB140, snap the switch home through the latches, and learning the box location speeds the
+// IRB140's searches up. Times are checked in bands, never exactly.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "backend/skills/executor.h"
+
+namespace fc {
+namespace {
+
+const std::string kProjects = std::string(FC_SOURCE_DIR) + "/projects/";
+
+struct Loaded {
+  Project project;
+  std::shared_ptr<const SimCell> cell;
+};
+
+const Loaded& Load(const std::string& name) {
+  static std::map<std::string, Loaded> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    Project p = LoadProject(kProjects + name);
+    auto cell = SimCell::Create(p.station);
+    it = cache.emplace(name, Loaded{std::move(p), cell}).first;
+  }
+  return it->second;
+}
+
+RunResult RunSnapfit(const std::string& name, uint64_t seed, SearchLearning* learning = nullptr) {
+  const Loaded& l = Load(name);
+  RunOptions o;
+  o.seed = seed;
+  o.learning = learning;
+  return RunProject(l.project, l.cell, o);
+}
+
+// Duration of the skill's states, from the first to the last skill step.
+double SkillTime(const RunResult& r) {
+  double t0 = -1.0, t1 = 0.0;
+  for (const StepRecord& s : r.steps)
+    if (s.kind == "skill") {
+      if (t0 < 0) t0 = s.t_start;
+      t1 = s.t_end;
+    }
+  return t1 - t0;
+}
+
+class SnapfitTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SnapfitTest, SnapsTheSwitchHomeThroughEveryState) {
+  const RunResult r = RunSnapfit(GetParam(), 2);
+  ASSERT_TRUE(r.success) << r.outcome;
+  std::vector<std::string> states;
+  for (const StepRecord& s : r.steps)
+    if (s.kind == "skill") states.push_back(s.name);
+  const std::vector<std::string> expected = {"approach", "contact", "x-search", "x-release",
+                                             "y-search", "rotate",  "seat",     "snap",
+                                             "relax"};
+  EXPECT_EQ(states, expected);
+  // The switch sits in the slot by simulator truth (within the criterion's 1 mm).
+  ASSERT_EQ(r.criteria.size(), 1u);
+  EXPECT_LT(r.criteria[0].position_error, 1e-3);
+  EXPECT_LT(r.criteria[0].rotation_error, 2.0 * M_PI / 180.0);
+  EXPECT_LT(r.peak_contact_force, 25.0);
+  // Every transition says why it fired.
+  for (const StepRecord& s : r.steps)
+    if (s.kind == "skill") {
+      EXPECT_FALSE(s.fired_by.empty()) << s.name;
+    }
+}
+
+TEST_P(SnapfitTest, TheSnapIsAForceTransientInTheSnapState) {
+  // Pushing through the lips builds up force and drops it when they give: the measured F_z
+  // along the output rises above 3 N and falls below half its peak before the switch nears
+  // the floor.
+  const RunResult r = RunSnapfit(GetParam(), 3);
+  ASSERT_TRUE(r.success) << r.outcome;
+  double peak = 0.0, after_peak_min = 1e9;
+  for (const RunSample& s : r.samples) {
+    if (s.step < 0) continue;
+    const std::string& name = r.steps[s.step].name;
+    if (name != "seat" && name != "snap") continue;
+    if (s.y[2] < -0.0145) break;  // 1.5 mm above the floor: past the lips
+    if (s.F_y[2] > peak) {
+      peak = s.F_y[2];
+      after_peak_min = 1e9;
+    }
+    after_peak_min = std::min(after_peak_min, s.F_y[2]);
+  }
+  EXPECT_GT(peak, 3.0);
+  EXPECT_LT(after_peak_min, 0.5 * peak);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, SnapfitTest, ::testing::Values("snapfit-yumi", "snapfit-irb140"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(SnapfitTimingTest, TheIrb140NeedsSlowerSearchesThanYumi) {
+  // Same skill structure, IRB140 searches 2.5x slower (thesis 3.5: the IRB140's snapfit took
+  // more than twice YuMi's time).
+  const double yumi = SkillTime(RunSnapfit("snapfit-yumi", 1));
+  const double irb = SkillTime(RunSnapfit("snapfit-irb140", 1));
+  EXPECT_GT(yumi, 2.5);
+  EXPECT_LT(yumi, 7.0);
+  EXPECT_GT(irb, 1.4 * yumi);
+}
+
+TEST(SnapfitLearningTest, LearnedBoxLocationCutsTheIrb140SearchTime) {
+  SearchLearning learning;
+  const RunResult first = RunSnapfit("snapfit-irb140", 1, &learning);
+  ASSERT_TRUE(first.success) << first.outcome;
+  for (uint64_t seed = 2; seed <= 6; ++seed) {
+    const RunResult r = RunSnapfit("snapfit-irb140", seed, &learning);
+    ASSERT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
+  }
+  ASSERT_NE(learning.Find("snapfit/y-search"), nullptr);
+  EXPECT_EQ(learning.Find("snapfit/y-search")->count, 6);
+  const RunResult learned = RunSnapfit("snapfit-irb140", 1, &learning);
+  ASSERT_TRUE(learned.success) << learned.outcome;
+  bool fast = false;
+  for (const auto& l : learned.learned_searches) fast |= l.fast;
+  EXPECT_TRUE(fast);
+  // Same seed, same part poses: the searches alone got faster (thesis: 8.6 s -> 3.6 s).
+  EXPECT_LT(SkillTime(learned), 0.8 * SkillTime(first));
+  // ... and the contacts are still made at the nominal, slow speed: no larger forces.
+  EXPECT_LT(learned.peak_contact_force, first.peak_contact_force + 5.0);
+}
+
+}  // namespace
+}  // namespace fc
