@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -123,6 +124,17 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   j["cycle_time_s"] = run.cycle_time_s;
   j["peak_contact_force_N"] = run.peak_contact_force;
   j["peak_true_contact_force_N"] = run.peak_true_contact_force;
+  if (!run.grasp_estimates.empty()) {
+    json segs = json::array();
+    for (const GraspEstimateSegment& g : GraspEstimateSegments(run))
+      segs.push_back({{"t_start_s", g.t0},
+                      {"t_end_s", g.t1},
+                      {"initial_error_mm", {g.initial_error[0] * 1e3, g.initial_error[1] * 1e3}},
+                      {"final_error_mm", {g.final_error[0] * 1e3, g.final_error[1] * 1e3}},
+                      {"time_to_2mm_s", g.time_to_2mm},
+                      {"converged_after_s", g.converged_at}});
+    j["grasp_estimation"] = segs;
+  }
   j["logged_arm"] = run.logged_arm;
   j["logged_sensor"] = run.logged_sensor;
   json states = json::array();
@@ -240,15 +252,110 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
                  project.name + " - seed " + std::to_string(run.seed) + " - " +
                      (run.success ? "succeeded" : "failed") + " - cycle " +
                      Fixed(run.cycle_time_s, 2) + " s");
-  WriteText(files.html,
-            RunReportHtml(project, run,
-                          {{"Forces against time: the states shaded, each guarded motion's "
-                            "threshold dashed.",
-                            files.png},
-                           {"State sequence: one row per step, a skill's states under its "
-                            "heading, bars coloured by arm.",
-                            files.states_png}}));
+  std::vector<HtmlImage> images = {
+      {"Forces against time: the states shaded, each guarded motion's threshold dashed.",
+       files.png},
+      {"State sequence: one row per step, a skill's states under its heading, bars coloured "
+       "by arm.",
+       files.states_png}};
+  if (!run.grasp_estimates.empty()) {
+    files.grasp_png = (fs::path(dir) / "grasp.png").string();
+    WriteGraspEstimatePng(run, files.grasp_png,
+                          project.name + " - seed " + std::to_string(run.seed) +
+                              " - grasp-offset estimation (Kalman filter, thesis 4.3)");
+    images.push_back({"Grasp-offset estimation (thesis Fig. 4.4): forces and force-controller "
+                      "velocities along y and z; y_u and z_u as estimated (blue), as used for "
+                      "control (green: the guess until the filter converged) and the truth "
+                      "(grey).",
+                      files.grasp_png});
+  }
+  WriteText(files.html, RunReportHtml(project, run, images));
   return files;
+}
+
+std::vector<GraspEstimateSegment> GraspEstimateSegments(const RunResult& run) {
+  std::vector<GraspEstimateSegment> out;
+  const auto& g = run.grasp_estimates;
+  for (size_t i = 0; i < g.size();) {
+    size_t j = i + 1;
+    while (j < g.size() && g[j].t - g[j - 1].t < 0.02) ++j;  // one state: consecutive samples
+    GraspEstimateSegment seg;
+    seg.t0 = g[i].t;
+    seg.t1 = g[j - 1].t;
+    seg.initial_error = g[i].s_control - g[i].s_true;
+    seg.final_error = g[j - 1].s_hat - g[j - 1].s_true;
+    // the guess is s_control before convergence; the filter starts from it
+    double last_bad = seg.t0;
+    for (size_t k = i; k < j; ++k) {
+      if ((g[k].s_hat - g[k].s_true).cwiseAbs().maxCoeff() >= 0.002) last_bad = g[k].t;
+      if (g[k].converged && seg.converged_at < 0) seg.converged_at = g[k].t - seg.t0;
+    }
+    if (seg.final_error.allFinite() && seg.final_error.cwiseAbs().maxCoeff() < 0.002)
+      seg.time_to_2mm = last_bad - seg.t0;
+    out.push_back(seg);
+    i = j;
+  }
+  return out;
+}
+
+void WriteGraspEstimatePng(const RunResult& run, const std::string& png_path,
+                           const std::string& title) {
+  PlotSpec spec;
+  spec.title = title;
+  spec.height = 1100;
+  const auto segs = GraspEstimateSegments(run);
+  auto in_segment = [&](double t) {
+    for (const GraspEstimateSegment& s : segs)
+      if (t >= s.t0 - 0.3 && t <= s.t1 + 0.05) return true;
+    return false;
+  };
+  PlotPanel forces{"force [N]", {}, {}}, vel{"force-controller velocity [mm/s]", {}, {}};
+  PlotSeries Fy{"F_y", {}, {}, 0x2ca02c}, Fz{"F_z", {}, {}, 0x1f77b4};
+  PlotSeries Fy_ref{"F_y ref", {}, {}, 0x98df8a}, Fz_ref{"F_z ref", {}, {}, 0xaec7e8};
+  PlotSeries vy{"ydot_y", {}, {}, 0x2ca02c}, vz{"ydot_z", {}, {}, 0x1f77b4};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const RunSample& r : run.samples) {
+    const bool on = in_segment(r.t);
+    auto push = [&](PlotSeries& p, double v) {
+      p.t.push_back(r.t);
+      p.v.push_back(on ? v : nan);
+    };
+    push(Fy, r.F_y[1]);
+    push(Fz, r.F_y[2]);
+    push(Fy_ref, r.ctrl[1] == 'F' ? r.ref[1] : nan);
+    push(Fz_ref, r.ctrl[2] == 'F' ? r.ref[2] : nan);
+    push(vy, r.yd[1] * 1000.0);
+    push(vz, r.yd[2] * 1000.0);
+  }
+  forces.series = {Fy_ref, Fz_ref, Fy, Fz};
+  vel.series = {vy, vz};
+  PlotPanel yu{"y_u [mm]", {}, {}}, zu{"z_u [mm]", {}, {}};
+  for (int k = 0; k < 2; ++k) {
+    PlotPanel& p = k == 0 ? yu : zu;
+    PlotSeries hat{"estimate", {}, {}, 0x1f77b4}, ctl{"used for control", {}, {}, 0x2ca02c},
+        truth{"truth", {}, {}, 0x7f7f7f};
+    double t_prev = -1.0;
+    for (const GraspEstimateSample& g : run.grasp_estimates) {
+      if (t_prev >= 0 && g.t - t_prev > 0.02)  // a gap between two estimating states
+        for (PlotSeries* s : {&hat, &ctl, &truth}) {
+          s->t.push_back(0.5 * (g.t + t_prev));
+          s->v.push_back(nan);
+        }
+      t_prev = g.t;
+      hat.t.push_back(g.t);
+      hat.v.push_back(g.s_hat[k] * 1000.0);
+      ctl.t.push_back(g.t);
+      ctl.v.push_back(g.s_control[k] * 1000.0);
+      truth.t.push_back(g.t);
+      truth.v.push_back(g.s_true[k] * 1000.0);
+    }
+    p.series = {truth, ctl, hat};
+  }
+  spec.panels = {forces, vel, yu, zu};
+  for (const StepRecord& s : run.steps)
+    if (s.kind == "skill" && in_segment(s.t_start + 1e-3))
+      spec.bands.push_back({s.name, s.t_start, s.t_end});
+  RenderPlotPng(spec, png_path);
 }
 
 bool StepFailed(const RunResult& run, size_t index) {

@@ -17,7 +17,23 @@ namespace fc {
 struct ReportFiles {
   std::string json, csv, png;  // png: forces.png
   std::string states_png, html;
+  std::string grasp_png;       // grasp.png, only for runs with grasp-offset estimation
 };
+
+// One stretch of grasp-offset estimation (a state with estimate_grasp), thesis Fig. 4.4.
+struct GraspEstimateSegment {
+  double t0 = 0.0, t1 = 0.0;             // [s]
+  Eigen::Vector2d initial_error = Eigen::Vector2d::Zero();  // guess - truth [m] (NaN: no truth)
+  Eigen::Vector2d final_error = Eigen::Vector2d::Zero();    // estimate - truth at t1 [m]
+  double time_to_2mm = -1.0;             // [s] after t0 until |error| stays < 2 mm; -1: never
+  double converged_at = -1.0;            // [s] after t0 when the filter was declared converged
+};
+std::vector<GraspEstimateSegment> GraspEstimateSegments(const RunResult& run);
+
+// grasp.png: forces and velocities along y and z of the estimating states, and the y_u, z_u
+// estimates (filter, used for control, truth) against time, like thesis Fig. 4.4.
+void WriteGraspEstimatePng(const RunResult& run, const std::string& png_path,
+                           const std::string& title);
 
 // Writes the report of one run into `dir` (created when missing).
 ReportFiles WriteRunReport(const Project& project, const RunResult& run, const std::string& dir);

@@ -74,11 +74,7 @@ class Run {
   int log_arm_ = 0;
   int log_sensor_ = -1;
   std::vector<int> sensor_arm_;  // per sensor: the cell arm a wrist sensor rides on, or -1
-  // Per arm: the last MoveL target and tool, and at a grip the nominal pose of the part in the
-  // flange (when the target was a frame on that part) -- for the grasp-estimate truth in
-  // reports only.
-  std::map<int, std::pair<std::string, std::string>> last_target_;
-  std::map<int, std::pair<std::string, Isometry3>> nominal_grasp_;
+
   const ItascController* active_ctrl_ = nullptr;
 };
 
@@ -166,7 +162,6 @@ bool Run::Native(const Instruction& in) {
         break;
       }
       case Instruction::Kind::kMoveL:
-        last_target_[a] = {in.target, in.tool};
         data_.MoveL(a, p_.station.NominalFramePose(in.target), p_.station.FindTool(in.tool)->X_ET,
                     in.speed, in.rot_speed);
         while (!data_.MotionDone(a))
@@ -183,15 +178,8 @@ bool Run::Native(const Instruction& in) {
           Fail("grip " + in.part + ": the part is not between the fingers");
           return false;
         }
-        if (const auto it = last_target_.find(a); it != last_target_.end()) {
-          const FrameSpec* f = p_.station.FindFrame(it->second.first);
-          const ToolSpec* t = p_.station.FindTool(it->second.second);
-          if (f != nullptr && t != nullptr && f->attached_to == in.part)
-            nominal_grasp_[a] = {in.part, t->X_ET * f->X_AF.inverse()};  // X_E_P nominal
-        }
         break;
       case Instruction::Kind::kRelease:
-        nominal_grasp_.erase(a);
         data_.Release(a);
         TickAndLog();
         while (!data_.GripperSettled(a))
@@ -276,10 +264,11 @@ bool Run::Skill(const Instruction& in) {
       kp.s0 = GraspOffsetOf(ctrl.chain().X_EF2);
       kp.h = h;
       kf.emplace(kp);
-      if (const auto it = nominal_grasp_.find(a); it != nominal_grasp_.end()) {
-        const Isometry3 X_EP_true =
-            data_.TrueFlangePose(a).inverse() * data_.TruePartPose(it->second.first);
-        s_true = GraspOffsetOf(X_EP_true * it->second.second.inverse() * ctrl.chain().X_EF2);
+      if (!in.grasp_truth.empty()) {
+        // Simulator truth, for the report only: where f2 really is on the flange.
+        const FrameSpec* f = p_.station.FindFrame(in.grasp_truth);
+        s_true = GraspOffsetOf(data_.TrueFlangePose(a).inverse() *
+                               data_.TruePartPose(f->attached_to) * f->X_AF);
       }
     }
     bool grasp_applied = false;
@@ -304,7 +293,16 @@ bool Run::Skill(const Instruction& in) {
         ok = false;
         break;
       }
-      if (kf && !grasp_applied) {
+      if (rebase) {
+        // Held outputs keep the place they had, now in the corrected chain's coordinates.
+        for (int i = 0; i < 6; ++i)
+          if (st.outputs[i].kind == OutputSpec::Kind::kHold)
+            ctrl.SetConstraint(i, sm.Constraint(si, i, ctrl.y()[i]));
+        y_start.tail<3>() = ctrl.y().tail<3>();
+        rebase = false;
+      }
+      if (kf) {
+        // The filter keeps running after its estimate took over (thesis Fig. 4.4).
         // Measurements the robot gives: the flange twist from the measured joints, in f2.
         ArmJacobian J;
         Isometry3 X_BE;
@@ -333,13 +331,6 @@ bool Run::Skill(const Instruction& in) {
           grasp_applied = true;
           rebase = true;  // after the next model update
         }
-      } else if (rebase) {
-        // Held outputs keep the place they had, now in the corrected chain's coordinates.
-        for (int i = 0; i < 6; ++i)
-          if (st.outputs[i].kind == OutputSpec::Kind::kHold)
-            ctrl.SetConstraint(i, sm.Constraint(si, i, ctrl.y()[i]));
-        y_start.tail<3>() = ctrl.y().tail<3>();
-        rebase = false;
       }
       MonitorInput mi;
       mi.t = data_.time();

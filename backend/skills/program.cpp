@@ -129,7 +129,7 @@ Project LoadProject(const std::string& path_in) {
       if (in.duration < 0) e.Fail("@duration", "must be >= 0");
       in.label = "wait";
     } else {
-      e.AllowAttributes({"arm", "file", "sensor"});
+      e.AllowAttributes({"arm", "file", "sensor", "grasp_truth"});
       e.AllowChildren({"bind"});
       in.kind = Instruction::Kind::kSkill;
       in.arm = e.String("arm");
@@ -137,6 +137,12 @@ Project LoadProject(const std::string& path_in) {
       in.sensor = e.String("sensor");
       if (S.FindSensor(in.sensor) == nullptr) e.Fail("@sensor", "unknown sensor '" + in.sensor + "'");
       in.skill_file = ResolvePath(e.String("file"), p.folder);
+      if (e.Has("grasp_truth")) {
+        in.grasp_truth = e.String("grasp_truth");
+        CheckFrame(S, e, "grasp_truth", in.grasp_truth);
+        if (S.FindPart(S.FindFrame(in.grasp_truth)->attached_to) == nullptr)
+          e.Fail("@grasp_truth", "must be a frame attached to a part");
+      }
       auto sm = std::make_shared<StateMachine>(LoadSkillFile(in.skill_file));
       if (sm->name.empty()) sm->name = fs::path(in.skill_file).stem().string();
       // Bindings replace the skill's frames and tools with the station's (thesis 6.4: the

@@ -29,6 +29,8 @@ struct Instruction {
   std::string skill_file;          // Skill: the SkillSpecification it came from
   std::string sensor;              // Skill: the F/T sensor whose wrench the chain uses
   std::shared_ptr<const StateMachine> skill;  // Skill: generated state machine (bound)
+  std::string grasp_truth;         // Skill: a frame on the held part where the skill's f2
+                                   // really is (reports compare grasp estimates with it)
   std::string label;               // shown in logs: "movel grasp_box", "skill box_in_fixture"
   int line = 0;
 };

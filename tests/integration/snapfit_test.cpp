@@ -137,3 +137,48 @@ TEST(SnapfitLearningTest, LearnedBoxLocationCutsTheIrb140SearchTime) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(GraspEstimationTest, ThirtyMillimetreGuessesConvergeWhileTurningAboutTheContact) {
+  // Thesis 4.4, Fig. 4.4: three wrong guesses of the tool (errors up to 30 mm) converge in
+  // under 2 s; the estimate takes over from the guess once the covariance has settled.
+  const Project p = LoadProject(kProjects + "grasp-estimation-irb140");
+  RunOptions o;
+  o.seed = 1;
+  const RunResult r = RunProject(p, SimCell::Create(p.station), o);
+  ASSERT_TRUE(r.success) << r.outcome;
+  ASSERT_FALSE(r.grasp_estimates.empty());
+  // Split into the three rotations by the gaps between them.
+  std::vector<std::vector<GraspEstimateSample>> runs(1);
+  for (size_t i = 0; i < r.grasp_estimates.size(); ++i) {
+    if (i > 0 && r.grasp_estimates[i].t - r.grasp_estimates[i - 1].t > 0.02) runs.emplace_back();
+    runs.back().push_back(r.grasp_estimates[i]);
+  }
+  ASSERT_EQ(runs.size(), 3u);
+  for (const auto& g : runs) {
+    const GraspEstimateSample& first = g.front();
+    ASSERT_TRUE(first.s_true.allFinite());
+    EXPECT_GT((first.s_control - first.s_true).cwiseAbs().maxCoeff(), 0.019);  // a bad guess
+    // converged (and switched) within 2 s, the control estimate equal to the guess before
+    double t_conv = -1.0;
+    for (const GraspEstimateSample& s : g) {
+      if (!s.converged) {
+        EXPECT_EQ(s.s_control, first.s_control);
+      } else if (t_conv < 0) {
+        t_conv = s.t - first.t;
+      }
+    }
+    EXPECT_GT(t_conv, 0.0);
+    EXPECT_LT(t_conv, 2.0);
+    // within 3 mm of the truth 2 s after the start, in both coordinates
+    for (const GraspEstimateSample& s : g)
+      if (s.t - first.t > 2.0) {
+        EXPECT_LT((s.s_hat - s.s_true).cwiseAbs().maxCoeff(), 0.003) << s.t;
+      }
+  }
+}
+
+}  // namespace
+}  // namespace fc
