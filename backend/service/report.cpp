@@ -192,6 +192,9 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   json parts = json::object();
   for (const auto& [name, X] : run.initial_part_poses) parts[name] = PoseJson(X);
   j["initial_part_poses"] = parts;
+  json final_parts = json::object();
+  for (const auto& [name, X] : run.final_part_poses) final_parts[name] = PoseJson(X);
+  j["final_part_poses"] = final_parts;
   j["files"] = {"report.json", "signals.csv", "forces.png", "states.png", "report.html"};
   WriteText(files.json, j.dump(2) + "\n");
   WriteText(files.csv, SignalsCsv(run));

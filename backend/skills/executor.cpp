@@ -432,6 +432,8 @@ RunResult Run::Execute() {
     result_.steps.back().t_end = data_.time();
     result_.steps.back().fired_by = "aborted";
   }
+  for (const PartSpec& part : p_.station.spec.parts)
+    result_.final_part_poses.emplace_back(part.name, data_.TruePartPose(part.name));
   // Success criteria from the simulator's truth.
   bool criteria_ok = true;
   for (const PoseCriterion& c : p_.success) {
