@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "station/errors.h"
@@ -367,6 +368,145 @@ TEST(ReferenceGenerator, RandomizedSweepIsFiniteAndArrives) {
   EXPECT_GT(cases[0], 0);
   EXPECT_GT(cases[1], 100);
   EXPECT_GT(cases[2], 100);
+}
+
+// A bang-bang profile written as its phases (duration, constant acceleration) from (p0, v0),
+// evaluated by exact integration: the closed form the tests below derive by hand.
+struct Phases {
+  double p0, v0;
+  std::vector<std::pair<double, double>> phases;  // (duration [s], acceleration [m/s^2])
+  double Duration() const {
+    double T = 0.0;
+    for (const auto& ph : phases) T += ph.first;
+    return T;
+  }
+  // (position, velocity, acceleration) at t
+  std::array<double, 3> At(double t) const {
+    double p = p0, v = v0, t_start = 0.0;
+    for (const auto& [tau, a] : phases) {
+      if (t < t_start + tau) {
+        const double dt = t - t_start;
+        return {p + v * dt + 0.5 * a * dt * dt, v + a * dt, a};
+      }
+      p += v * tau + 0.5 * a * tau * tau;
+      v += a * tau;
+      t_start += tau;
+    }
+    return {p, v, 0.0};
+  }
+};
+
+// Compares the planned profile with the hand-derived phases at 2000 times up to 1.1 T,
+// away from the switch times by more than the rounding of the times themselves.
+void ExpectMatchesPhases(const ReferenceProfile& r, const Phases& ref) {
+  const double T = ref.Duration();
+  ASSERT_NEAR(r.Duration(), T, 1e-12 * (1.0 + T));
+  std::vector<double> switches;
+  double t_s = 0.0;
+  for (const auto& ph : ref.phases) switches.push_back(t_s += ph.first);
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = 1.1 * T * i / 2000;
+    bool near_switch = false;
+    for (double ts : switches) near_switch |= std::abs(t - ts) < 1e-9;
+    if (near_switch) continue;
+    const auto [p, v, a] = ref.At(t);
+    ASSERT_NEAR(r.Position(t), p, 1e-12) << "t=" << t;
+    ASSERT_NEAR(r.Velocity(t), v, 1e-12) << "t=" << t;
+    ASSERT_EQ(r.Acceleration(t), a) << "t=" << t;
+  }
+}
+
+TEST(ReferenceGenerator, Case1TriangularMatchesClosedForm) {
+  // From rest over d = 0.05 < v_max^2 / a_max = 0.125: accelerate for sqrt(d / a), brake as
+  // long; peak speed sqrt(d a) = 0.316 < v_max.
+  {
+    const double d = 0.05, tau = std::sqrt(d / kAmax);
+    const ReferenceProfile r = PlanTimeOptimal(0.1, 0.0, 0.1 + d, kVmax, kAmax);
+    EXPECT_EQ(r.case_id, 1);
+    ExpectMatchesPhases(r, Phases{0.1, 0.0, {{tau, kAmax}, {tau, -kAmax}}});
+    EXPECT_NEAR(r.Velocity(tau), std::sqrt(d * kAmax), 1e-12);
+  }
+  // Moving towards the target at v0 = 0.2: the peak v1 follows from the distance,
+  // (v1^2 - v0^2) / 2a + v1^2 / 2a = d, so v1 = sqrt(a d + v0^2 / 2) = sqrt(0.12) < v_max.
+  {
+    const double d = 0.05, v0 = 0.2, v1 = std::sqrt(kAmax * d + 0.5 * v0 * v0);
+    ASSERT_LT(v1, kVmax);
+    const ReferenceProfile r = PlanTimeOptimal(0.0, v0, d, kVmax, kAmax);
+    EXPECT_EQ(r.case_id, 1);
+    ExpectMatchesPhases(r, Phases{0.0, v0, {{(v1 - v0) / kAmax, kAmax}, {v1 / kAmax, -kAmax}}});
+  }
+  // Moving away at v0 = -0.2, negative direction mirrored: brake through zero, then the
+  // same accelerate-brake pair: v1 = sqrt(a d + v0^2 / 2) again, the first phase is longer.
+  {
+    const double d = 0.05, v0 = 0.2, v1 = std::sqrt(kAmax * d + 0.5 * v0 * v0);
+    const ReferenceProfile r = PlanTimeOptimal(0.0, v0, -d, kVmax, kAmax);
+    // braking to rest covers v0^2 / 2a = 0.01 beyond 0; the return over d + 0.01 = 0.06
+    // from rest peaks at sqrt(0.06 a) = sqrt(0.12): the same v1
+    EXPECT_EQ(r.case_id, 1);
+    ExpectMatchesPhases(r, Phases{0.0, v0, {{(v0 + v1) / kAmax, -kAmax}, {v1 / kAmax, kAmax}}});
+  }
+}
+
+TEST(ReferenceGenerator, Case2TrapezoidalMatchesClosedForm) {
+  // From rest over d = 1: accelerate to v_max in v_max / a, cruise over
+  // d - v_max^2 / a = 0.875, brake.
+  {
+    const double d = 1.0, ta = kVmax / kAmax, cruise = (d - kVmax * kVmax / kAmax) / kVmax;
+    const ReferenceProfile r = PlanTimeOptimal(-0.3, 0.0, -0.3 - d, kVmax, kAmax);
+    EXPECT_EQ(r.case_id, 2);
+    ExpectMatchesPhases(r, Phases{-0.3, 0.0, {{ta, -kAmax}, {cruise, 0.0}, {ta, kAmax}}});
+  }
+  // Moving towards it at v0 = 0.2: accelerating to v_max covers (v_max^2 - v0^2) / 2a, braking
+  // v_max^2 / 2a, the cruise the rest.
+  {
+    const double d = 1.0, v0 = 0.2;
+    const double acc = (kVmax * kVmax - v0 * v0) / (2 * kAmax), brake = kVmax * kVmax / (2 * kAmax);
+    const ReferenceProfile r = PlanTimeOptimal(0.0, v0, d, kVmax, kAmax);
+    EXPECT_EQ(r.case_id, 2);
+    ExpectMatchesPhases(r, Phases{0.0,
+                                  v0,
+                                  {{(kVmax - v0) / kAmax, kAmax},
+                                   {(d - acc - brake) / kVmax, 0.0},
+                                   {kVmax / kAmax, -kAmax}}});
+  }
+}
+
+TEST(ReferenceGenerator, TooFastStartMatchesClosedForm) {
+  const double v0 = 1.4;                   // 2.8 v_max
+  const double t0 = (v0 - kVmax) / kAmax;  // (A.4)
+  // Towards a far target: brake to v_max (A.2), cruise, brake to rest.
+  {
+    const double d = 2.0;
+    const double brake0 = (v0 * v0 - kVmax * kVmax) / (2 * kAmax);
+    const double brake1 = kVmax * kVmax / (2 * kAmax);
+    const ReferenceProfile r = PlanTimeOptimal(0.5, v0, 0.5 + d, kVmax, kAmax);
+    EXPECT_NEAR(r.t0, t0, 1e-12);
+    ExpectMatchesPhases(
+        r, Phases{0.5,
+                  v0,
+                  {{t0, -kAmax}, {(d - brake0 - brake1) / kVmax, 0.0}, {kVmax / kAmax, -kAmax}}});
+  }
+  // Towards a target closer than the stopping distance v0^2 / 2a = 0.49: brake through it to
+  // rest, then return from rest over 0.49 - d = 0.09 (< v_max^2 / a: triangular).
+  {
+    const double d = 0.4, back = v0 * v0 / (2 * kAmax) - d;
+    const ReferenceProfile r = PlanTimeOptimal(0.0, v0, d, kVmax, kAmax);
+    EXPECT_EQ(r.case_id, 1);
+    const double tau = std::sqrt(back / kAmax);
+    ExpectMatchesPhases(r, Phases{0.0, v0, {{v0 / kAmax + tau, -kAmax}, {tau, kAmax}}});
+    EXPECT_NEAR(r.Position(v0 / kAmax), v0 * v0 / (2 * kAmax), 1e-12);  // the turning point
+  }
+  // Away from the target: brake to rest, then a trapezoid back over d + v0^2 / 2a = 1.49.
+  {
+    const double d = 1.0, back = d + v0 * v0 / (2 * kAmax);
+    const ReferenceProfile r = PlanTimeOptimal(0.0, v0, -d, kVmax, kAmax);
+    EXPECT_EQ(r.case_id, 2);
+    ExpectMatchesPhases(r, Phases{0.0,
+                                  v0,
+                                  {{(v0 + kVmax) / kAmax, -kAmax},
+                                   {(back - kVmax * kVmax / kAmax) / kVmax, 0.0},
+                                   {kVmax / kAmax, kAmax}}});
+  }
 }
 
 TEST(ReferenceGenerator, RejectsNonPositiveLimits) {
