@@ -97,6 +97,7 @@ bool Run::TickAndLog() {
     s.yd = active_ctrl_->yd();
     s.F_y = active_ctrl_->F_y();
     s.yd_d0 = active_ctrl_->yd_desired();
+    s.ydd_d0 = active_ctrl_->ydd_desired();
     for (int i = 0; i < 6; ++i) {
       const ConstraintSpec6& c = active_ctrl_->constraint(i);
       switch (c.type) {
@@ -212,6 +213,7 @@ bool Run::Skill(const Instruction& in) {
   // Bias the sensor before the guarded motions (held tools and parts weigh on a wrist sensor).
   data_.TareFt(sensor);
   ItascController ctrl(&rm, &ca.chain, ca.X_WB);
+  ctrl.SetLevel(sm.level);
   // Hand-over from the native controller (thesis 3.2): start from its references.
   data_.SetArmMode(a, ArmMode::kExternal);
   ArmVector q_ref, qd_ref;
@@ -234,13 +236,23 @@ bool Run::Skill(const Instruction& in) {
     chain.X_EF2 = est != tool_estimate.end() ? est->second : st.X_ET;
     ctrl.SetChain(chain);
     if (first || !chain.X_WO1.isApprox(chain_prev.X_WO1) || !chain.X_EF2.isApprox(chain_prev.X_EF2)) {
-      ctrl.Reset(data_.ReadArm(a).q, first ? q_ref : ctrl.q_ref());
+      if (sm.level == ControlLevel::kAcceleration)  // the hand-over keeps the joint speeds
+        ctrl.Reset(data_.ReadArm(a).q, first ? q_ref : ctrl.q_ref(),
+                   first ? qd_ref : ctrl.qd_ref());
+      else
+        ctrl.Reset(data_.ReadArm(a).q, first ? q_ref : ctrl.q_ref());
       y_start = ctrl.y();
     }
     chain_prev = chain;
     first = false;
     for (int i = 0; i < 6; ++i)
       ctrl.SetConstraint(i, sm.Constraint(si, i, i < 3 ? ctrl.y()[i] : y_start[i]));
+    if (st.has_orientation) {
+      OrientationConstraint oc;
+      oc.q_F1F2 = st.q_F1F2;
+      oc.w_max = st.orientation_w_max;
+      ctrl.SetOrientationTarget(oc);
+    }
     active_ctrl_ = &ctrl;
     BeginStep(st.name, "skill", sm.name, in.arm);
     result_.steps.back().threshold = st.threshold;

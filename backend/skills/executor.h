@@ -58,6 +58,7 @@ struct RunSample {
   Vector6 F_S_S = Vector6::Zero();    // measured F/T of the logged sensor (robot side, in S)
   Vector3 f_W = Vector3::Zero();      // its force in world axes (sensor pose as measured)
   Vector6 y, yd, F_y, yd_d0, ref;     // iTaSC outputs, velocities, forces, commands, refs
+  Vector6 ydd_d0 = Vector6::Zero();   // commanded output accelerations (acceleration level)
   std::array<char, 6> ctrl{};         // 'P', 'V', 'F' per output, '-' outside skills
   double true_contact_force = 0.0;    // simulator truth, for reports only
 };

@@ -436,7 +436,7 @@ Condition ParseCondition(const Element& e) {
 StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& file_label) {
   tinyxml2::XMLDocument doc;
   const Element root(xmlio::ParseDocument(&doc, xml, file_label, "skill"), file_label, "skill");
-  root.AllowAttributes({"version", "name", "force_limit"});
+  root.AllowAttributes({"version", "name", "force_limit", "level"});
   root.AllowChildren({"description", "frame", "tool", "impedance", "state"});
   if (root.String("version") != "1")
     root.Fail("@version", "unsupported skill format version '" + root.String("version") + "'");
@@ -445,6 +445,11 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
   sm.name = root.String("name");
   sm.force_limit = root.Number("force_limit", sm.force_limit);
   if (!(sm.force_limit > 0)) root.Fail("@force_limit", "must be > 0");
+  const std::string level = root.String("level", "velocity");
+  if (level == "acceleration")
+    sm.level = ControlLevel::kAcceleration;
+  else if (level != "velocity")
+    root.Fail("@level", "'" + level + "' is not velocity or acceleration");
   for (const Element& d : root.Children("description")) sm.description = d.Text();
 
   std::map<std::string, Isometry3> frames, tools;
@@ -475,7 +480,7 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
     if (!ids.insert(e.String("id")).second) e.Fail("@id", "duplicate state id");
   for (const Element& e : states) {
     e.AllowAttributes({"id", "frame", "tool", "timeout", "estimate_grasp"});
-    e.AllowChildren({"position", "velocity", "force", "transition"});
+    e.AllowChildren({"position", "velocity", "force", "orientation", "transition"});
     SkillState s;
     s.name = e.String("id");
     s.line = e.line();
@@ -491,9 +496,29 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
     if (eg != "true" && eg != "false") e.Fail("@estimate_grasp", "must be true or false");
     s.estimate_grasp = eg == "true";
     std::array<bool, 6> set{};
+    for (const Element& o : e.Children("orientation")) {
+      o.AllowAttributes({"quat_wxyz", "rpy_deg", "w_max"});
+      if (o.Has("quat_wxyz") == o.Has("rpy_deg"))
+        o.Fail("", "needs exactly one of quat_wxyz= or rpy_deg=");
+      if (o.Has("quat_wxyz")) {
+        const std::vector<double> q = o.Numbers("quat_wxyz");
+        if (q.size() != 4) o.Fail("@quat_wxyz", "needs 4 numbers w x y z");
+        const Quaternion qq(q[0], q[1], q[2], q[3]);
+        if (std::abs(qq.norm() - 1.0) > 1e-3) o.Fail("@quat_wxyz", "must be a unit quaternion");
+        s.q_F1F2 = qq.normalized();
+      } else {
+        s.q_F1F2 = Quaternion(o.Pose().linear());
+      }
+      s.orientation_w_max = o.Number("w_max", s.orientation_w_max);
+      if (!(s.orientation_w_max > 0)) o.Fail("@w_max", "must be > 0 rad/s");
+      s.has_orientation = true;
+    }
     for (const Element& o : e.Children()) {
       const std::string n = o.Name();
-      if (n == "transition") continue;
+      if (n == "transition" || n == "orientation") continue;
+      if (s.has_orientation && (o.String("dir", "") == "rx" || o.String("dir", "") == "ry" ||
+                                o.String("dir", "") == "rz"))
+        o.Fail("@dir", "the rotations are set by <orientation> in this state");
       OutputSpec spec;
       const int dir = ParseDir(o);
       if (set[dir]) o.Fail("@dir", std::string("output ") + kOutputNames[dir] + " is constrained twice");

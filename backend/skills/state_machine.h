@@ -74,6 +74,11 @@ struct SkillState {
   std::vector<Transition> transitions;
   double timeout_s = 10.0;
   bool estimate_grasp = false;           // run the grasp-offset Kalman filter (thesis 4.3)
+  // <orientation>: the three rotations turn together toward this orientation of f2 in f1
+  // along the shortest rotation (instead of one controller per Euler angle).
+  bool has_orientation = false;
+  Quaternion q_F1F2 = Quaternion::Identity();
+  double orientation_w_max = 0.5;        // [rad/s]
   int line = 0;
 
   // The guarded-motion summary used by reports: the first velocity output and the first
@@ -91,6 +96,7 @@ struct StateMachine {
   std::string source_file;
   std::string description;
   std::vector<SkillState> states;        // states[0] is the initial state
+  ControlLevel level = ControlLevel::kVelocity;  // iTaSC level of the whole skill (thesis 3.2)
   double force_limit = 40.0;             // [N] on |f|
   int debounce_samples = 2;              // force conditions must hold this many samples
   double arm_delay_s = 0.04;             // force conditions are armed this long after a

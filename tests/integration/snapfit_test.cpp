@@ -182,3 +182,34 @@ TEST(GraspEstimationTest, ThirtyMillimetreGuessesConvergeWhileTurningAboutTheCon
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(SnapfitAccelerationLevelTest, TheSameSkillRunsOnTheAccelerationLevel) {
+  // Thesis 3.2: the level is chosen per skill. The YuMi snapfit, untuned for it, run with
+  // (3.15)-(3.19): the states go through and the joint references come from integrated
+  // accelerations (the commanded output accelerations are non-zero).
+  Project p = LoadProject(kProjects + "snapfit-yumi");
+  for (Instruction& in : p.program)
+    if (in.kind == Instruction::Kind::kSkill) {
+      auto sm = std::make_shared<StateMachine>(*in.skill);
+      sm->level = ControlLevel::kAcceleration;
+      in.skill = sm;
+    }
+  RunOptions o;
+  o.seed = 1;
+  const RunResult r = RunProject(p, SimCell::Create(p.station), o);
+  std::vector<std::string> states;
+  for (const StepRecord& s : r.steps)
+    if (s.kind == "skill") states.push_back(s.name);
+  EXPECT_EQ(states.size(), 9u) << r.outcome;
+  EXPECT_TRUE(r.success) << r.outcome;
+  double max_acc = 0.0;
+  for (const RunSample& s : r.samples)
+    if (s.ctrl[2] != '-') max_acc = std::max(max_acc, std::abs(s.ydd_d0[2]));
+  EXPECT_GT(max_acc, 0.01);  // [m/s^2]: accelerations, not only the old velocity commands
+}
+
+}  // namespace
+}  // namespace fc

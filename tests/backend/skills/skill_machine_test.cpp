@@ -189,5 +189,32 @@ TEST(SkillMachineTest, BadInputNamesFileLineAndField) {
   }
 }
 
+TEST(SkillMachineTest, LevelAndOrientationTargets) {
+  const std::string xml = R"(<skill version="1" name="tilt" level="acceleration">
+  <frame id="f1" xyz="0 0 0" rpy_deg="0 0 0"/>
+  <tool id="t" xyz="0 0 0.1" rpy_deg="0 0 0"/>
+  <state id="upright" frame="f1" tool="t">
+    <orientation rpy_deg="0 90 0" w_max="0.3"/>
+    <transition to="done"><time ge="1"/></transition>
+  </state>
+</skill>)";
+  const StateMachine sm = ParseStateMachineSkill(xml, "tilt.xml");
+  EXPECT_EQ(sm.level, ControlLevel::kAcceleration);
+  ASSERT_TRUE(sm.states[0].has_orientation);
+  const Quaternion expected(Eigen::AngleAxisd(M_PI / 2, Vector3::UnitY()));
+  EXPECT_LT(sm.states[0].q_F1F2.angularDistance(expected), 1e-9);
+  EXPECT_DOUBLE_EQ(sm.states[0].orientation_w_max, 0.3);
+  EXPECT_EQ(ParseStateMachineSkill(Replace(xml, "level=\"acceleration\"", ""), "x").level,
+            ControlLevel::kVelocity);
+  EXPECT_NE(ErrorOf(Replace(xml, "level=\"acceleration\"", "level=\"jerk\"")).find("bad.xml:1: skill/@level"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "<orientation rpy_deg=\"0 90 0\" w_max=\"0.3\"/>",
+                            "<orientation quat_wxyz=\"1 0 0 0\"/><velocity dir=\"rz\" value=\"1\"/>"))
+                .find("the rotations are set by <orientation>"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "rpy_deg=\"0 90 0\" w_max", "quat_wxyz=\"1 1 0 0\" w_max")).find("unit quaternion"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace fc
