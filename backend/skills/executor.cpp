@@ -7,6 +7,7 @@
 #include <random>
 
 #include "backend/control/itasc.h"
+#include "backend/control/multi_chain.h"
 #include "backend/estimation/grasp_offset_kalman.h"
 #include "station/errors.h"
 
@@ -49,6 +50,7 @@ class Run {
   }
   bool Native(const Instruction& in);
   bool Skill(const Instruction& in);
+  bool TwoArmSkill(const Instruction& in);
   // The controller's idea of a sensor's pose: a table sensor's from the station, a wrist
   // sensor's from its arm's measured joints (never the simulator's truth).
   Isometry3 SensorPose(int sensor) const {
@@ -76,6 +78,7 @@ class Run {
   std::vector<int> sensor_arm_;  // per sensor: the cell arm a wrist sensor rides on, or -1
 
   const ItascController* active_ctrl_ = nullptr;
+  const MultiChainItasc* active_multi_ = nullptr;  // two-arm skills: chain 0 is logged
 };
 
 bool Run::TickAndLog() {
@@ -115,6 +118,24 @@ bool Run::TickAndLog() {
           break;
       }
     }
+  } else if (active_multi_ != nullptr) {
+    const MultiChainItasc& mc = *active_multi_;
+    s.y = s.yd = s.F_y = s.yd_d0 = s.ref = Vector6::Constant(kNaN);
+    s.ctrl.fill('-');
+    for (int i = 0; i < 6; ++i) {
+      const int k = mc.output_index(0, i);
+      if (k < 0) continue;
+      s.y[i] = mc.y()[k];
+      s.yd[i] = mc.yd()[k];
+      s.F_y[i] = mc.F_y()[k];
+      s.yd_d0[i] = mc.yd_desired()[k];
+      s.ydd_d0[i] = mc.ydd_desired()[k];
+      const ConstraintSpec6& c = mc.constraint(k);
+      s.ctrl[i] = c.type == ConstraintType::kPosition ? 'P' : c.type == ConstraintType::kVelocity ? 'V' : 'F';
+      s.ref[i] = c.type == ConstraintType::kPosition ? c.y_ref
+                 : c.type == ConstraintType::kVelocity ? c.yd_ref
+                                                        : c.F_ref;
+    }
   } else {
     s.y = s.yd = s.F_y = s.yd_d0 = s.ref = Vector6::Constant(kNaN);
     s.ctrl.fill('-');
@@ -128,7 +149,7 @@ bool Run::TickAndLog() {
     Fail("timeout: the program did not finish within " + std::to_string(o_.max_time) + " s");
     return false;
   }
-  if (active_ctrl_ == nullptr && f > kNativeForceLimit) {
+  if (active_ctrl_ == nullptr && active_multi_ == nullptr && f > kNativeForceLimit) {
     Fail("safety force limit during a native move: |F| = " + std::to_string(f) + " N");
     return false;
   }
@@ -383,6 +404,122 @@ bool Run::Skill(const Instruction& in) {
   return ok;
 }
 
+// A skill over two arms (thesis 3.3: the screwing skill's chains a and b, the dual-arm lift):
+// one MultiChainItasc over both arms' stacked joints, one state machine. Both arms are handed
+// over to the external controller at the start and back at the end.
+bool Run::TwoArmSkill(const Instruction& in) {
+  const StateMachine& sm = *in.skill;
+  const int arms[2] = {ArmIndex(in.arm), ArmIndex(in.arm2)};
+  std::vector<MultiArm> ma;
+  for (int a : arms) {
+    const CellArm& ca = cell_->arm(a);
+    ma.push_back({&p_.station.robots[ca.robot], &ca.chain, ca.X_WB});
+  }
+  MultiChainItasc mc(ma);
+  mc.SetLevel(sm.level);
+  const int sensor = cell_->FindSensor(in.sensor);
+  data_.TareFt(sensor);
+  // Hand-over: both arms start from their native references.
+  MultiVector q_meas(mc.ndof()), q_ref(mc.ndof());
+  for (int k = 0; k < 2; ++k) {
+    data_.SetArmMode(arms[k], ArmMode::kExternal);
+    ArmVector qr, qdr;
+    data_.HandoverReference(arms[k], &qr, &qdr);
+    const int n = static_cast<int>(qr.size());
+    q_ref.segment(mc.joint_offset(k), n) = qr;
+    q_meas.segment(mc.joint_offset(k), n) = data_.ReadArm(arms[k]).q;
+  }
+  auto flange = [&](int k, const MultiVector& q) {
+    const CellArm& ca = cell_->arm(arms[k]);
+    const int n = cell_->arm(arms[k]).chain.ndof;
+    const ArmVector qa = q.segment(mc.joint_offset(k), n);
+    return Isometry3(ca.X_WB * ArmForward(p_.station.robots[ca.robot], ca.chain, qa));
+  };
+  for (const ChainDecl& d : sm.chains) {
+    ChainSpec c;
+    c.base_arm = d.base_arm;
+    c.tip_arm = d.tip_arm;
+    c.X_EF2 = d.X_ET;
+    if (d.base_arm < 0) {
+      c.X_WO1 = cell_->arm(arms[0]).X_WB * d.X_RF1;
+    } else {
+      // f1 on the base arm's flange where the tip's tool is now: the chain holds the
+      // relative pose it starts with.
+      c.X_O1F1 = flange(d.base_arm, q_meas).inverse() * flange(d.tip_arm, q_meas) * d.X_ET;
+    }
+    mc.AddChain(c);
+  }
+  mc.Reset(q_meas, q_ref);
+  const double h = cell_->sample_time();
+  const int n_out = 6 * static_cast<int>(sm.chains.size());
+  StateMonitor monitor;
+  monitor.Start();
+  int si = 0, transitions = 0;
+  bool ok = true;
+  active_multi_ = &mc;
+  MultiVector q(mc.ndof()), qd(mc.ndof());
+  while (ok) {
+    const SkillState& st = sm.states[si];
+    for (size_t c = 0; c < sm.chains.size(); ++c)
+      for (int i = 0; i < 6; ++i) {
+        const int k = mc.output_index(static_cast<int>(c), i);
+        mc.SetConstraint(k, sm.ChainConstraint(si, static_cast<int>(c), i, mc.y()[k]));
+      }
+    BeginStep(st.name, "skill", sm.name, in.arm + "+" + in.arm2);
+    result_.steps.back().threshold = st.threshold;
+    result_.steps.back().search_output = st.search_output;
+    monitor.Enter(data_.time(), mc.y().data(), n_out);
+    while (true) {
+      for (int k = 0; k < 2; ++k) {
+        const ArmMeasurement& m = data_.ReadArm(arms[k]);
+        const int n = static_cast<int>(m.q.size());
+        q.segment(mc.joint_offset(k), n) = m.q;
+        qd.segment(mc.joint_offset(k), n) = m.qd;
+      }
+      const FtMeasurement& f = data_.ReadFt(sensor);
+      for (size_t c = 0; c < sm.chains.size(); ++c)
+        mc.SetWrench(static_cast<int>(c), f.F_S_S, SensorPose(sensor));
+      mc.Tick(q, qd, h);
+      for (int k = 0; k < 2; ++k) {
+        const int n = static_cast<int>(data_.ReadArm(arms[k]).q.size());
+        data_.CommandArm(arms[k], mc.q_ref().segment(mc.joint_offset(k), n),
+                         mc.qd_ref().segment(mc.joint_offset(k), n), ArmVector::Zero(n));
+      }
+      if (!TickAndLog()) {
+        ok = false;
+        break;
+      }
+      MonitorInput mi;
+      mi.t = data_.time();
+      mi.F_y = mc.F_y().data();
+      mi.y = mc.y().data();
+      mi.f_norm = data_.ReadFt(sensor).F_S_S.head<3>().norm();
+      const TransitionCheck c = monitor.Check(sm, si, mi);
+      if (c.result == TransitionCheck::Result::kStay) continue;
+      EndStep(c.reason, c.signal);
+      if (c.result == TransitionCheck::Result::kNext) {
+        si = c.next_state;
+        if (++transitions > kMaxSkillTransitions) {
+          Fail("skill " + sm.name + ": more than " + std::to_string(kMaxSkillTransitions) +
+               " transitions (a recovery loop that never ends?)");
+          ok = false;
+        }
+        break;
+      }
+      if (c.result != TransitionCheck::Result::kDone) {
+        Fail("skill " + sm.name + ": " + c.reason);
+        ok = false;
+      }
+      active_multi_ = nullptr;
+      for (int a : arms) data_.SetArmMode(a, ArmMode::kNative);
+      return ok;
+    }
+  }
+  active_multi_ = nullptr;
+  for (int a : arms) data_.SetArmMode(a, ArmMode::kNative);
+  return ok;
+}
+
 RunResult Run::Execute() {
   result_.seed = o_.seed;
   for (const SensorSpec& s : p_.station.spec.sensors)
@@ -433,7 +570,9 @@ RunResult Run::Execute() {
   try {
     data_.Start();
     for (const Instruction& in : p_.program) {
-      const bool ok = in.kind == Instruction::Kind::kSkill ? Skill(in) : Native(in);
+      const bool ok = in.kind != Instruction::Kind::kSkill ? Native(in)
+                      : in.skill->two_arm()           ? TwoArmSkill(in)
+                                                      : Skill(in);
       if (!ok) break;
     }
   } catch (const SimulationError& e) {

@@ -129,7 +129,7 @@ Project LoadProject(const std::string& path_in) {
       if (in.duration < 0) e.Fail("@duration", "must be >= 0");
       in.label = "wait";
     } else {
-      e.AllowAttributes({"arm", "file", "sensor", "grasp_truth"});
+      e.AllowAttributes({"arm", "arm2", "file", "sensor", "grasp_truth"});
       e.AllowChildren({"bind"});
       in.kind = Instruction::Kind::kSkill;
       in.arm = e.String("arm");
@@ -144,6 +144,26 @@ Project LoadProject(const std::string& path_in) {
           e.Fail("@grasp_truth", "must be a frame attached to a part");
       }
       auto sm = std::make_shared<StateMachine>(LoadSkillFile(in.skill_file));
+      if (sm->two_arm() != e.Has("arm2"))
+        e.Fail("@arm2", sm->two_arm() ? "the skill has chains on two arms: name the second arm"
+                                      : "the skill uses one arm");
+      if (e.Has("arm2")) {
+        in.arm2 = e.String("arm2");
+        CheckArm(S, e, in.arm2);
+        if (in.arm2 == in.arm) e.Fail("@arm2", "must differ from arm");
+        for (ChainDecl& c : sm->chains) {
+          // chains whose f1 is in the world are bound like one-arm frames; tools to their arm
+          for (const Element& b : e.Children("bind")) {
+            // (bad bindings are reported by the checks below)
+            if (!b.Has("to")) continue;
+            if (b.Has("frame") && b.String("frame") == c.frame && c.base_arm < 0 &&
+                S.FindFrame(b.String("to")) != nullptr)
+              c.X_RF1 = FrameInRobotBase(S, in.arm, b.String("to"));
+            if (b.Has("tool") && b.String("tool") == c.tool && S.FindTool(b.String("to")) != nullptr)
+              c.X_ET = S.FindTool(b.String("to"))->X_ET;
+          }
+        }
+      }
       if (sm->name.empty()) sm->name = fs::path(in.skill_file).stem().string();
       // Bindings replace the skill's frames and tools with the station's (thesis 6.4: the
       // engineering tool fills them from the station).
@@ -153,12 +173,24 @@ Project LoadProject(const std::string& path_in) {
         if (b.Has("frame") == b.Has("tool")) b.Fail("", "bind needs exactly one of frame= or tool=");
         if (b.Has("frame")) {
           CheckFrame(S, b, "to", to);
-          if (!sm->BindFrame(b.String("frame"), FrameInRobotBase(S, in.arm, to)))
+          bool used = sm->BindFrame(b.String("frame"), FrameInRobotBase(S, in.arm, to));
+          for (const ChainDecl& c : sm->chains) used |= c.frame == b.String("frame");
+          if (!used)
             b.Fail("@frame", "no state of the skill uses a frame '" + b.String("frame") + "'");
         } else {
-          CheckTool(S, b, to, in.arm);
-          if (!sm->BindTool(b.String("tool"), S.FindTool(to)->X_ET))
-            b.Fail("@tool", "no state of the skill uses a tool '" + b.String("tool") + "'");
+          if (sm->two_arm()) {
+            bool used = false;
+            for (const ChainDecl& c : sm->chains)
+              if (c.tool == b.String("tool")) {
+                CheckTool(S, b, to, c.tip_arm == 0 ? in.arm : in.arm2);
+                used = true;
+              }
+            if (!used) b.Fail("@tool", "no chain of the skill uses a tool '" + b.String("tool") + "'");
+          } else {
+            CheckTool(S, b, to, in.arm);
+            if (!sm->BindTool(b.String("tool"), S.FindTool(to)->X_ET))
+              b.Fail("@tool", "no state of the skill uses a tool '" + b.String("tool") + "'");
+          }
         }
       }
       in.skill = sm;

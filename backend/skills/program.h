@@ -17,6 +17,7 @@ struct Instruction {
   enum class Kind { kMoveJ, kMoveL, kGrip, kRelease, kWait, kSkill };
   Kind kind = Kind::kWait;
   std::string arm;                 // "<robot>/<arm>"
+  std::string arm2;                // Skill: the second arm of a two-arm skill
   std::string target;              // station frame (MoveJ/MoveL)
   std::vector<double> q_target;    // MoveJ joint target [rad] when no frame is given
   std::string tool;                // station tool used as TCP for targets

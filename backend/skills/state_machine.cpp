@@ -47,12 +47,13 @@ std::string Condition::Describe() const {
   const std::string op = greater ? " >= " : " <= ";
   switch (kind) {
     case Kind::kForce:
-      return std::string(Rotational(output) ? "M_" : "F_") + kOutputNames[output] + op +
-             Quantity(threshold, output, kind);
+      return std::string(Rotational(output) ? "M_" : "F_") + kOutputNames[output] + ChainTag() +
+             op + Quantity(threshold, output, kind);
     case Kind::kPosition:
-      return std::string(kOutputNames[output]) + op + Quantity(threshold, output, kind);
+      return std::string(kOutputNames[output]) + ChainTag() + op + Quantity(threshold, output, kind);
     case Kind::kTravel:
-      return std::string("travel ") + kOutputNames[output] + op + Quantity(threshold, output, kind);
+      return std::string("travel ") + kOutputNames[output] + ChainTag() + op +
+             Quantity(threshold, output, kind);
     case Kind::kTime:
       return "t_state" + op + Quantity(threshold, output, kind);
     case Kind::kCounter:
@@ -67,6 +68,10 @@ std::string Condition::Describe() const {
     }
   }
   return "";
+}
+
+std::string Condition::ChainTag() const {
+  return chain_name.empty() ? std::string() : "[" + chain_name + "]";
 }
 
 bool Condition::HasForce() const {
@@ -177,8 +182,9 @@ StateMachine GenerateStateMachine(const SkillSpec& spec) {
   return sm;
 }
 
-ConstraintSpec6 StateMachine::Constraint(int state, int output, double y_hold) const {
-  const OutputSpec& o = states[state].outputs[output];
+namespace {
+
+ConstraintSpec6 ConstraintOf(const OutputSpec& o, int output, double y_hold) {
   ConstraintSpec6 c;
   const bool rotational = Rotational(output);
   switch (o.kind) {
@@ -208,13 +214,25 @@ ConstraintSpec6 StateMachine::Constraint(int state, int output, double y_hold) c
   return c;
 }
 
+}  // namespace
+
+ConstraintSpec6 StateMachine::Constraint(int state, int output, double y_hold) const {
+  return ConstraintOf(states[state].outputs[output], output, y_hold);
+}
+
+ConstraintSpec6 StateMachine::ChainConstraint(int state, int chain, int output,
+                                              double y_hold) const {
+  return ConstraintOf(states[state].chain_outputs[chain][output], output, y_hold);
+}
+
 // ---- monitor ------------------------------------------------------------------------------
 
-void StateMonitor::Enter(double t, const double* y) {
+void StateMonitor::Enter(double t, const double* y, int n) {
   t_enter_ = t;
   debounce_.clear();
   y_enter_known_ = y != nullptr;
-  for (int i = 0; i < 6; ++i) y_enter_[i] = y ? y[i] : 0.0;
+  y_enter_.fill(0.0);
+  for (int i = 0; i < n && i < static_cast<int>(y_enter_.size()); ++i) y_enter_[i] = y ? y[i] : 0.0;
 }
 
 int StateMonitor::counter(const std::string& name) const {
@@ -231,11 +249,13 @@ bool StateMonitor::Eval(const Condition& c, const MonitorInput& in, bool armed, 
   };
   switch (c.kind) {
     case Condition::Kind::kForce:
-      return armed && cmp(in.F_y[c.output]);
+      return armed && cmp(in.F_y[6 * c.chain + c.output]);
     case Condition::Kind::kPosition:
-      return in.y != nullptr && cmp(in.y[c.output]);
-    case Condition::Kind::kTravel:
-      return in.y != nullptr && y_enter_known_ && cmp(in.y[c.output] - y_enter_[c.output]);
+      return in.y != nullptr && cmp(in.y[6 * c.chain + c.output]);
+    case Condition::Kind::kTravel: {
+      const int i = 6 * c.chain + c.output;
+      return in.y != nullptr && y_enter_known_ && cmp(in.y[i] - y_enter_[i]);
+    }
     case Condition::Kind::kTime:
       return cmp(in.t - t_enter_);
     case Condition::Kind::kCounter:
@@ -385,7 +405,21 @@ double UnitScale(const Element& e, Dim dim, int dir) {
   e.Fail("@unit", "'" + u + "' is not a unit for this quantity (use " + names + ")");
 }
 
-Condition ParseCondition(const Element& e) {
+using ChainIds = std::map<std::string, int>;
+
+// The chain a two-arm skill's output or condition refers to (0 in one-chain skills).
+int ParseChain(const Element& e, const ChainIds& chains, std::string* name) {
+  if (chains.empty()) {
+    if (e.Has("chain")) e.Fail("@chain", "this skill declares no <chain>");
+    return 0;
+  }
+  *name = e.String("chain");
+  const auto it = chains.find(*name);
+  if (it == chains.end()) e.Fail("@chain", "unknown chain '" + *name + "'");
+  return it->second;
+}
+
+Condition ParseCondition(const Element& e, const ChainIds& chains) {
   Condition c;
   const std::string n = e.Name();
   auto threshold = [&](Dim dim, int dir) {
@@ -394,8 +428,9 @@ Condition ParseCondition(const Element& e) {
     c.threshold = e.Number(c.greater ? "ge" : "le") * UnitScale(e, dim, dir);
   };
   if (n == "force" || n == "position" || n == "travel") {
-    e.AllowAttributes({"dir", "ge", "le", "unit"});
+    e.AllowAttributes({"dir", "ge", "le", "unit", "chain"});
     e.AllowChildren({});
+    c.chain = ParseChain(e, chains, &c.chain_name);
     c.kind = n == "force" ? Condition::Kind::kForce
              : n == "position" ? Condition::Kind::kPosition
                                : Condition::Kind::kTravel;
@@ -423,7 +458,7 @@ Condition ParseCondition(const Element& e) {
     e.AllowAttributes({});
     e.AllowChildren({"force", "position", "travel", "time", "counter", "converged", "all", "any"});
     c.kind = n == "all" ? Condition::Kind::kAll : Condition::Kind::kAny;
-    for (const Element& ch : e.Children()) c.children.push_back(ParseCondition(ch));
+    for (const Element& ch : e.Children()) c.children.push_back(ParseCondition(ch, chains));
     if (c.children.size() < 2) e.Fail("", n + " needs at least two conditions");
   } else {
     e.Fail("", "unknown condition <" + n + ">");
@@ -437,7 +472,7 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
   tinyxml2::XMLDocument doc;
   const Element root(xmlio::ParseDocument(&doc, xml, file_label, "skill"), file_label, "skill");
   root.AllowAttributes({"version", "name", "force_limit", "level"});
-  root.AllowChildren({"description", "frame", "tool", "impedance", "state"});
+  root.AllowChildren({"description", "frame", "tool", "impedance", "chain", "state"});
   if (root.String("version") != "1")
     root.Fail("@version", "unsupported skill format version '" + root.String("version") + "'");
   StateMachine sm;
@@ -473,29 +508,72 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
     if (!impedances.emplace(c.String("id"), p).second) c.Fail("@id", "duplicate impedance id");
   }
 
+  ChainIds chain_ids;
+  for (const Element& c : root.Children("chain")) {
+    c.AllowAttributes({"id", "base", "tip", "frame", "tool"});
+    ChainDecl d;
+    d.id = c.String("id");
+    d.line = c.line();
+    const std::string base = c.String("base", "world"), tip = c.String("tip");
+    auto arm = [&](const std::string& a, const char* field) {
+      if (a == "arm") return 0;
+      if (a == "arm2") return 1;
+      c.Fail(field, "'" + a + "' is not arm or arm2");
+    };
+    d.tip_arm = arm(tip, "@tip");
+    if (base != "world") {
+      d.base_arm = arm(base, "@base");
+      if (d.base_arm == d.tip_arm) c.Fail("@base", "a chain's base and tip are different arms");
+      if (c.Has("frame"))
+        c.Fail("@frame", "f1 of a chain on an arm is where the tip's tool is when the skill starts");
+    } else {
+      d.frame = c.String("frame");
+      if (!frames.count(d.frame)) c.Fail("@frame", "unknown frame '" + d.frame + "'");
+      d.X_RF1 = frames[d.frame];
+    }
+    d.tool = c.String("tool");
+    if (!tools.count(d.tool)) c.Fail("@tool", "unknown tool '" + d.tool + "'");
+    d.X_ET = tools[d.tool];
+    if (!chain_ids.emplace(d.id, static_cast<int>(sm.chains.size())).second)
+      c.Fail("@id", "duplicate chain id");
+    sm.chains.push_back(d);
+  }
+  if (sm.chains.size() > 3) root.Fail("chain", "at most three chains");
+  const bool two_arm = !sm.chains.empty();
+
   const std::vector<Element> states = root.Children("state");
   if (states.empty()) root.Fail("state", "a skill needs at least one state");
   std::set<std::string> ids;
   for (const Element& e : states)
     if (!ids.insert(e.String("id")).second) e.Fail("@id", "duplicate state id");
   for (const Element& e : states) {
-    e.AllowAttributes({"id", "frame", "tool", "timeout", "estimate_grasp"});
-    e.AllowChildren({"position", "velocity", "force", "orientation", "transition"});
+    if (two_arm) {
+      e.AllowAttributes({"id", "timeout"});
+      e.AllowChildren({"position", "velocity", "force", "transition"});
+    } else {
+      e.AllowAttributes({"id", "frame", "tool", "timeout", "estimate_grasp"});
+      e.AllowChildren({"position", "velocity", "force", "orientation", "transition"});
+    }
     SkillState s;
     s.name = e.String("id");
     s.line = e.line();
-    s.motionframe = e.String("frame");
-    s.tool = e.String("tool");
-    if (!frames.count(s.motionframe)) e.Fail("@frame", "unknown frame '" + s.motionframe + "'");
-    if (!tools.count(s.tool)) e.Fail("@tool", "unknown tool '" + s.tool + "'");
-    s.X_RF1 = frames[s.motionframe];
-    s.X_ET = tools[s.tool];
+    if (two_arm) {
+      s.motionframe = sm.chains[0].frame.empty() ? sm.chains[0].id : sm.chains[0].frame;
+      s.chain_outputs.resize(sm.chains.size());
+    } else {
+      s.motionframe = e.String("frame");
+      s.tool = e.String("tool");
+      if (!frames.count(s.motionframe)) e.Fail("@frame", "unknown frame '" + s.motionframe + "'");
+      if (!tools.count(s.tool)) e.Fail("@tool", "unknown tool '" + s.tool + "'");
+      s.X_RF1 = frames[s.motionframe];
+      s.X_ET = tools[s.tool];
+    }
     s.timeout_s = e.Number("timeout", s.timeout_s);
     if (!(s.timeout_s > 0)) e.Fail("@timeout", "must be > 0 s");
     const std::string eg = e.String("estimate_grasp", "false");
     if (eg != "true" && eg != "false") e.Fail("@estimate_grasp", "must be true or false");
     s.estimate_grasp = eg == "true";
-    std::array<bool, 6> set{};
+    std::array<std::array<bool, 6>, 3> set{};
     for (const Element& o : e.Children("orientation")) {
       o.AllowAttributes({"quat_wxyz", "rpy_deg", "w_max"});
       if (o.Has("quat_wxyz") == o.Has("rpy_deg"))
@@ -521,22 +599,25 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
         o.Fail("@dir", "the rotations are set by <orientation> in this state");
       OutputSpec spec;
       const int dir = ParseDir(o);
-      if (set[dir]) o.Fail("@dir", std::string("output ") + kOutputNames[dir] + " is constrained twice");
-      set[dir] = true;
+      std::string chain_name;
+      const int chain = ParseChain(o, chain_ids, &chain_name);
+      if (set[chain][dir])
+        o.Fail("@dir", std::string("output ") + kOutputNames[dir] + " is constrained twice");
+      set[chain][dir] = true;
       if (n == "position") {
-        o.AllowAttributes({"dir", "value", "unit", "v_max"});
+        o.AllowAttributes({"dir", "value", "unit", "v_max", "chain"});
         spec.kind = OutputSpec::Kind::kPosition;
         spec.value = o.Number("value") * UnitScale(o, Dim::kPosition, dir);
         spec.v_max = o.Number("v_max", 0.0);
       } else if (n == "velocity") {
-        o.AllowAttributes({"dir", "value", "unit", "learn"});
+        o.AllowAttributes({"dir", "value", "unit", "learn", "chain"});
         spec.kind = OutputSpec::Kind::kVelocity;
         spec.value = o.Number("value") * UnitScale(o, Dim::kVelocity, dir);
         const std::string l = o.String("learn", "false");
         if (l != "true" && l != "false") o.Fail("@learn", "must be true or false");
         spec.learn = l == "true";
       } else {
-        o.AllowAttributes({"dir", "value", "unit", "impedance", "v_max"});
+        o.AllowAttributes({"dir", "value", "unit", "impedance", "v_max", "chain"});
         spec.kind = OutputSpec::Kind::kForce;
         spec.value = o.Number("value") * UnitScale(o, Dim::kForce, dir);
         const auto it = impedances.find(o.String("impedance"));
@@ -547,7 +628,10 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
         spec.v_max = o.Number("v_max", 0.0);
         if (spec.v_max < 0) o.Fail("@v_max", "must be >= 0");
       }
-      s.outputs[dir] = spec;
+      if (two_arm)
+        s.chain_outputs[chain][dir] = spec;
+      else
+        s.outputs[dir] = spec;
     }
     for (const Element& t : e.Children("transition")) {
       t.AllowAttributes({"to", "reason"});
@@ -566,7 +650,7 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
           continue;
         }
         if (++conditions > 1) c.Fail("", "a transition has one condition (use <all> or <any>)");
-        tr.when = ParseCondition(c);
+        tr.when = ParseCondition(c, chain_ids);
       }
       if (conditions == 0) t.Fail("", "a transition needs a condition");
       s.transitions.push_back(tr);

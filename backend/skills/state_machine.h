@@ -27,16 +27,19 @@ namespace fc {
 struct Condition {
   enum class Kind { kForce, kPosition, kTravel, kTime, kCounter, kConverged, kAll, kAny };
   Kind kind = Kind::kForce;
+  int chain = 0;               // kForce, kPosition, kTravel: the kinematic chain
   int output = 2;              // kForce, kPosition, kTravel: 0..5 = x y z rx ry rz
   bool greater = true;         // true: fires when value >= threshold; false: <=
   double threshold = 0.0;      // [N], [Nm], [m], [rad], [s] or a count
   std::string name;            // kCounter: counter; kConverged: estimator
+  std::string chain_name;      // two-arm skills: the chain's id (for messages)
   std::vector<Condition> children;  // kAll, kAny
 
   // "F_z <= -3.00 N", "travel y >= 12.0 mm", "all(F_z <= -3.00 N, t >= 0.50 s)"
   std::string Describe() const;
   // Force conditions are debounced and armed (StateMachine::debounce_samples, arm_delay_s).
   bool HasForce() const;
+  std::string ChainTag() const;  // "[a]" in two-arm skills
 };
 
 struct Transition {
@@ -64,13 +67,29 @@ struct ForceConstraintState {
   double M = 10.0, D = 200.0;
 };
 
+// A kinematic chain of a two-arm skill (thesis 3.3, the screwing skill's chains a and b):
+// o1 in the world (base_arm = -1, f1 = the named frame) or on arm base_arm's flange (f1 = where
+// the tip's tool is relative to that flange when the skill starts: held relative motion);
+// o2 the flange of arm tip_arm, f2 the tool. Arms: 0 = the skill's arm, 1 = its arm2.
+struct ChainDecl {
+  std::string id;
+  int base_arm = -1;
+  int tip_arm = 0;
+  std::string frame;                     // base_arm < 0
+  Isometry3 X_RF1 = Isometry3::Identity();
+  std::string tool;
+  Isometry3 X_ET = Isometry3::Identity();
+  int line = 0;
+};
+
 struct SkillState {
   std::string name;                      // state id
   std::string motionframe;               // f1 id
   std::string tool;                      // f2 id
   Isometry3 X_RF1 = Isometry3::Identity();  // motion frame in the robot base frame
   Isometry3 X_ET = Isometry3::Identity();   // tool on the flange
-  std::array<OutputSpec, 6> outputs;
+  std::array<OutputSpec, 6> outputs;     // one-chain skills
+  std::vector<std::array<OutputSpec, 6>> chain_outputs;  // two-arm skills: per ChainDecl
   std::vector<Transition> transitions;
   double timeout_s = 10.0;
   bool estimate_grasp = false;           // run the grasp-offset Kalman filter (thesis 4.3)
@@ -97,6 +116,7 @@ struct StateMachine {
   std::string description;
   std::vector<SkillState> states;        // states[0] is the initial state
   ControlLevel level = ControlLevel::kVelocity;  // iTaSC level of the whole skill (thesis 3.2)
+  std::vector<ChainDecl> chains;         // empty: one chain per state on one arm
   double force_limit = 40.0;             // [N] on |f|
   int debounce_samples = 2;              // force conditions must hold this many samples
   double arm_delay_s = 0.04;             // force conditions are armed this long after a
@@ -106,6 +126,9 @@ struct StateMachine {
   int FindState(const std::string& id) const;  // -1 when unknown
   // The controller of state `state` for output i, given the held position y_hold.
   ConstraintSpec6 Constraint(int state, int output, double y_hold) const;
+  // Two-arm skills: the controller of output i of chain c.
+  ConstraintSpec6 ChainConstraint(int state, int chain, int output, double y_hold) const;
+  bool two_arm() const { return !chains.empty(); }
   // Replaces a frame or tool by id in every state (project bindings, thesis 6.4).
   bool BindFrame(const std::string& id, const Isometry3& X_RF1);
   bool BindTool(const std::string& id, const Isometry3& X_ET);
@@ -125,7 +148,7 @@ StateMachine LoadSkillFile(const std::string& path);
 // give (thesis 2.2), never simulator truth.
 struct MonitorInput {
   double t = 0.0;
-  const double* F_y = nullptr;           // forces along the outputs
+  const double* F_y = nullptr;           // forces along the outputs (6 per chain)
   const double* y = nullptr;             // outputs (nullptr: position conditions are false)
   double f_norm = 0.0;                   // magnitude of the measured contact force
   std::map<std::string, bool> converged; // estimator states
@@ -143,8 +166,8 @@ class StateMonitor {
  public:
   // Starts a skill: counters cleared.
   void Start() { counters_.clear(); }
-  // Enters a state at time t with outputs y (nullptr: unknown).
-  void Enter(double t, const double* y = nullptr);
+  // Enters a state at time t with outputs y (nullptr: unknown; n: 6 per chain).
+  void Enter(double t, const double* y = nullptr, int n = 6);
   TransitionCheck Check(const StateMachine& sm, int state, const MonitorInput& in);
   // Legacy form: forces only.
   TransitionCheck Check(const StateMachine& sm, int state, double t, const double* F_y,
@@ -158,7 +181,7 @@ class StateMonitor {
             const Condition** leaf) const;
 
   double t_enter_ = 0.0;
-  std::array<double, 6> y_enter_{};
+  std::array<double, 18> y_enter_{};
   bool y_enter_known_ = false;
   std::vector<int> debounce_;            // per transition of the current state
   std::map<std::string, int> counters_;

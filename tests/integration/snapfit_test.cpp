@@ -213,3 +213,41 @@ TEST(SnapfitAccelerationLevelTest, TheSameSkillRunsOnTheAccelerationLevel) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(DualArmLiftTest, TwoChainsMoveTheBoxRigidlyWithBothArms) {
+  // Chain a carries the left gripper, chain b holds the right one relative to it: the box
+  // turns about the vertical through the left grasp as a rigid body. Check the end pose
+  // against the start pose turned by -20 deg (the gripper's z points down) about that point.
+  const Project p = LoadProject(kProjects + "dual-arm-lift-yumi");
+  RunOptions o;
+  o.seed = 2;
+  const RunResult r = RunProject(p, SimCell::Create(p.station), o);
+  ASSERT_TRUE(r.success) << r.outcome;
+  std::vector<std::string> states;
+  for (const StepRecord& s : r.steps)
+    if (s.kind == "skill") {
+      states.push_back(s.name);
+      EXPECT_EQ(s.arm, "yumi/left+yumi/right");
+    }
+  EXPECT_EQ(states, (std::vector<std::string>{"lift", "turn", "set-down", "relax"}));
+  ASSERT_EQ(r.initial_part_poses.size(), 1u);
+  ASSERT_EQ(r.final_part_poses.size(), 1u);
+  const Isometry3& X0 = r.initial_part_poses[0].second;
+  const Isometry3& X1 = r.final_part_poses[0].second;
+  const Vector3 pivot = X0 * Vector3(0, 0.055, 0);  // the left grasp, on the box
+  const Matrix3 Rz = Eigen::AngleAxisd(-20.0 * M_PI / 180.0, Vector3::UnitZ()).toRotationMatrix();
+  const Vector3 expected = pivot + Rz * (X0.translation() - pivot);
+  EXPECT_LT((X1.translation().head<2>() - expected.head<2>()).norm(), 0.002)
+      << X1.translation().transpose() << " vs " << expected.transpose();
+  // the fingers square the box to the grippers (its +-1 deg in the tray is gone): it ends at
+  // -20 deg in the world
+  const double yaw1 = std::atan2(X1.linear()(1, 0), X1.linear()(0, 0));
+  EXPECT_NEAR(yaw1 * 180.0 / M_PI, -20.0, 0.5);
+  EXPECT_NEAR(X1.translation().z(), X0.translation().z(), 0.002);  // back on the plate
+}
+
+}  // namespace
+}  // namespace fc

@@ -189,6 +189,47 @@ TEST(SkillMachineTest, BadInputNamesFileLineAndField) {
   }
 }
 
+TEST(SkillMachineTest, TwoArmChainsIndexTheStackedOutputs) {
+  const std::string xml = R"(<skill version="1" name="lift">
+  <frame id="w" xyz="0.4 0 0" rpy_deg="0 0 0"/>
+  <tool id="l" xyz="0 0 0.1" rpy_deg="0 0 0"/>
+  <tool id="r" xyz="0 0 0.1" rpy_deg="0 0 0"/>
+  <chain id="a" frame="w" tool="l" tip="arm"/>
+  <chain id="b" base="arm" tool="r" tip="arm2"/>
+  <state id="up">
+    <velocity chain="a" dir="z" value="10" unit="mm/s"/>
+    <force chain="b" dir="y" value="-2" impedance="soft"/>
+    <transition to="done"><force chain="b" dir="y" le="-5"/></transition>
+  </state>
+  <impedance id="soft" M="10" D="200"/>
+</skill>)";
+  const StateMachine sm = ParseStateMachineSkill(xml, "lift.xml");
+  ASSERT_TRUE(sm.two_arm());
+  ASSERT_EQ(sm.chains.size(), 2u);
+  EXPECT_EQ(sm.chains[1].base_arm, 0);
+  EXPECT_EQ(sm.chains[1].tip_arm, 1);
+  EXPECT_EQ(sm.ChainConstraint(0, 0, 2, 0.0).type, ConstraintType::kVelocity);
+  EXPECT_EQ(sm.ChainConstraint(0, 1, 1, 0.0).type, ConstraintType::kForce);
+  EXPECT_EQ(sm.ChainConstraint(0, 1, 2, 0.7).y_ref, 0.7);  // held
+  // the condition reads chain b's y force: stacked output 6 + 1
+  StateMonitor m;
+  double F[12] = {}, y[12] = {};
+  m.Enter(0.0, y, 12);
+  F[7] = -6.0;
+  MonitorInput in;
+  in.F_y = F;
+  in.y = y;
+  in.t = 0.1;
+  EXPECT_EQ(m.Check(sm, 0, in).result, TransitionCheck::Result::kStay);  // debounce
+  in.t = 0.104;
+  const TransitionCheck c = m.Check(sm, 0, in);
+  EXPECT_EQ(c.result, TransitionCheck::Result::kDone);
+  EXPECT_NE(c.reason.find("F_y[b] <= -5.00 N"), std::string::npos) << c.reason;
+  EXPECT_NE(ErrorOf(Replace(xml, "<force chain=\"b\" dir=\"y\" value", "<force chain=\"c\" dir=\"y\" value")).find("unknown chain 'c'"), std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "base=\"arm\" tool=\"r\" tip=\"arm2\"", "base=\"arm2\" tool=\"r\" tip=\"arm2\"")).find("bad.xml:6: skill/chain/@base"), std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "<state id=\"up\">", "<state id=\"up\" frame=\"w\">")).find("@frame"), std::string::npos);
+}
+
 TEST(SkillMachineTest, LevelAndOrientationTargets) {
   const std::string xml = R"(<skill version="1" name="tilt" level="acceleration">
   <frame id="f1" xyz="0 0 0" rpy_deg="0 0 0"/>
