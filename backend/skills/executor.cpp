@@ -373,6 +373,11 @@ bool Run::Skill(const Instruction& in) {
       const TransitionCheck c = monitor.Check(sm, si, mi);
       if (c.result == TransitionCheck::Result::kStay) continue;
       EndStep(c.reason, c.signal);
+      // A rotation this state controlled is held where it ended from now on (rotations no
+      // state touched stay where the skill started).
+      for (int i = 3; i < 6; ++i)
+        if (st.outputs[i].kind != OutputSpec::Kind::kHold || st.has_orientation)
+          y_start[i] = ctrl.y()[i];
       if (learn_out >= 0 && (c.result == TransitionCheck::Result::kNext ||
                              c.result == TransitionCheck::Result::kDone)) {
         const double d = std::abs(ctrl.y()[learn_out] - y_enter[learn_out]);

@@ -251,3 +251,39 @@ TEST(DualArmLiftTest, TwoChainsMoveTheBoxRigidlyWithBothArms) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(ShieldcanTest, TrialsSucceedMostlyAndFailTheThesisWays) {
+  // Thesis 3.4: 30 runs, 83 % success, failures "the corner of the socket was not correctly
+  // detected, or the shield can was not completely pressed onto the socket". Here: 12 seeded
+  // runs; every success seats the can within 0.3 mm, every failure is one of those two kinds.
+  const Project p = LoadProject(kProjects + "shieldcan");
+  const auto cell = SimCell::Create(p.station);
+  int ok = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    RunOptions o;
+    o.seed = seed;
+    const RunResult r = RunProject(p, cell, o);
+    std::vector<std::string> states;
+    for (const StepRecord& s : r.steps)
+      if (s.kind == "skill") states.push_back(s.name);
+    if (r.success) {
+      ++ok;
+      EXPECT_EQ(states, (std::vector<std::string>{"z-search", "y-search", "x-search", "corner-search",
+                                                  "rotate", "press", "relax"}));
+      EXPECT_LT(r.criteria.at(0).position_error, 3e-4);
+      continue;
+    }
+    const bool corner_missed = r.outcome.find("timeout: state y-search") != std::string::npos ||
+                               r.outcome.find("timeout: state x-search") != std::string::npos ||
+                               r.outcome.find("timeout: state corner-search") != std::string::npos;
+    const bool not_pressed = r.outcome.find("from socket_seat") != std::string::npos;
+    EXPECT_TRUE(corner_missed || not_pressed) << "seed " << seed << ": " << r.outcome;
+  }
+  EXPECT_GE(ok, 6);
+}
+
+}  // namespace
+}  // namespace fc
