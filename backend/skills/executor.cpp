@@ -51,6 +51,12 @@ class Run {
   bool Native(const Instruction& in);
   bool Skill(const Instruction& in);
   bool TwoArmSkill(const Instruction& in);
+  bool Parallel(const Instruction& in);
+  // Native instructions split for parallel arms: Start issues the command, Poll (after each
+  // tick) says whether it has finished; a failure is reported through Fail.
+  void StartNative(const Instruction& in);
+  enum class Poll { kRunning, kDone, kFailed };
+  Poll PollNative(const Instruction& in, double t_start);
   // The controller's idea of a sensor's pose: a table sensor's from the station, a wrist
   // sensor's from its arm's measured joints (never the simulator's truth).
   Isometry3 SensorPose(int sensor) const {
@@ -79,13 +85,14 @@ class Run {
 
   const ItascController* active_ctrl_ = nullptr;
   const MultiChainItasc* active_multi_ = nullptr;  // two-arm skills: chain 0 is logged
+  int log_step_ = -1;  // in a parallel block: the logged arm's current step
 };
 
 bool Run::TickAndLog() {
   data_.Tick();
   RunSample s;
   s.t = data_.time();
-  s.step = static_cast<int>(result_.steps.size()) - 1;
+  s.step = log_step_ >= 0 ? log_step_ : static_cast<int>(result_.steps.size()) - 1;
   const ArmMeasurement& m = data_.ReadArm(log_arm_);
   s.q = m.q;
   s.qd = m.qd;
@@ -214,6 +221,7 @@ bool Run::Native(const Instruction& in) {
         break;
       }
       case Instruction::Kind::kSkill:
+      case Instruction::Kind::kParallel:
         FC_DEMAND(false);
     }
   } catch (const InputError& e) {
@@ -525,6 +533,145 @@ bool Run::TwoArmSkill(const Instruction& in) {
   return ok;
 }
 
+void Run::StartNative(const Instruction& in) {
+  const int a = ArmIndex(in.arm);
+  switch (in.kind) {
+    case Instruction::Kind::kMoveJ: {
+      ArmVector q_target;
+      if (!in.target.empty()) {
+        const CellArm& ca = cell_->arm(a);
+        const RobotModel& rm = p_.station.robots[ca.robot];
+        const Isometry3 X_BT = ca.X_WB.inverse() * p_.station.NominalFramePose(in.target);
+        ArmVector q_ref, qd_ref;
+        data_.HandoverReference(a, &q_ref, &qd_ref);
+        const IkResult ik = SolveIk(rm, rm.arms[ca.arm], ca.chain, X_BT,
+                                    p_.station.FindTool(in.tool)->X_ET, q_ref);
+        if (!ik.converged)
+          throw InputError(p_.file, in.line, "project/program/parallel/sequence/movej/@target",
+                           "target '" + in.target + "' is not reachable by " + in.arm);
+        q_target = ik.q;
+      } else {
+        q_target = Eigen::Map<const Eigen::VectorXd>(in.q_target.data(), in.q_target.size());
+      }
+      data_.MoveJ(a, q_target, in.speed);
+      break;
+    }
+    case Instruction::Kind::kMoveL:
+      data_.MoveL(a, p_.station.NominalFramePose(in.target), p_.station.FindTool(in.tool)->X_ET,
+                  in.speed, in.rot_speed);
+      break;
+    case Instruction::Kind::kGrip:
+      data_.SetGraspOffset(a, in.grasp_offset);
+      data_.Grip(a, in.part);
+      break;
+    case Instruction::Kind::kRelease:
+      data_.Release(a);
+      break;
+    case Instruction::Kind::kWait:
+      break;
+    case Instruction::Kind::kSkill:
+    case Instruction::Kind::kParallel:
+      FC_DEMAND(false);  // the parser allows native instructions only
+  }
+}
+
+Run::Poll Run::PollNative(const Instruction& in, double t_start) {
+  const int a = ArmIndex(in.arm);
+  const bool ticked = data_.time() > t_start + 1e-9;  // the gripper needs one sample to start
+  switch (in.kind) {
+    case Instruction::Kind::kMoveJ:
+    case Instruction::Kind::kMoveL:
+      return data_.MotionDone(a) ? Poll::kDone : Poll::kRunning;
+    case Instruction::Kind::kGrip:
+      if (!ticked || !data_.GripperSettled(a)) return Poll::kRunning;
+      if (!data_.Holding(a)) {
+        Fail("grip " + in.part + ": the part is not between the fingers");
+        return Poll::kFailed;
+      }
+      return Poll::kDone;
+    case Instruction::Kind::kRelease:
+      return ticked && data_.GripperSettled(a) ? Poll::kDone : Poll::kRunning;
+    case Instruction::Kind::kWait:
+      return data_.time() >= t_start + in.duration - 1e-9 ? Poll::kDone : Poll::kRunning;
+    case Instruction::Kind::kSkill:
+    case Instruction::Kind::kParallel:
+      break;
+  }
+  FC_DEMAND(false);
+  return Poll::kFailed;
+}
+
+// Arms working at the same time (thesis 3.3): each sequence advances on its own; one tick of
+// the cell serves all of them. Each instruction is a step of its arm in the log.
+bool Run::Parallel(const Instruction& par) {
+  struct Branch {
+    const std::vector<Instruction>* seq;
+    size_t next = 0;
+    int step = -1;         // index into result_.steps of the running instruction
+    double t_start = 0.0;
+    bool done = false;
+  };
+  std::vector<Branch> branches;
+  for (const std::vector<Instruction>& seq : par.branches) branches.push_back({&seq});
+  const std::string logged = cell_->arm(log_arm_).name;
+  bool ok = true;
+  try {
+    while (ok) {
+      bool all_done = true;
+      for (Branch& b : branches) {
+        if (b.done || b.step >= 0) {
+          all_done &= b.done;
+          continue;
+        }
+        if (b.next == b.seq->size()) {
+          b.done = true;
+          continue;
+        }
+        all_done = false;
+        const Instruction& in = (*b.seq)[b.next];
+        StepRecord r;
+        r.name = in.label;
+        r.kind = "native";
+        r.arm = in.arm;
+        r.t_start = data_.time();
+        result_.steps.push_back(r);
+        b.step = static_cast<int>(result_.steps.size()) - 1;
+        b.t_start = data_.time();
+        StartNative(in);
+      }
+      if (all_done) break;
+      log_step_ = -1;
+      for (const Branch& b : branches)
+        if (b.step >= 0 && (*b.seq)[b.next].arm == logged) log_step_ = b.step;
+      if (!TickAndLog()) {
+        ok = false;
+        break;
+      }
+      for (Branch& b : branches) {
+        if (b.step < 0) continue;
+        const Poll p = PollNative((*b.seq)[b.next], b.t_start);
+        if (p == Poll::kRunning) continue;
+        result_.steps[b.step].t_end = data_.time();
+        result_.steps[b.step].fired_by = p == Poll::kDone ? "done" : "gripper closed on nothing";
+        b.step = -1;
+        ++b.next;
+        if (p == Poll::kFailed) ok = false;
+      }
+    }
+  } catch (const InputError& e) {
+    Fail(std::string("program line ") + std::to_string(par.line) + ": " + e.what());
+    ok = false;
+  }
+  // steps cut short by a failure elsewhere
+  for (Branch& b : branches)
+    if (b.step >= 0 && result_.steps[b.step].fired_by.empty()) {
+      result_.steps[b.step].t_end = data_.time();
+      result_.steps[b.step].fired_by = "aborted";
+    }
+  log_step_ = -1;
+  return ok;
+}
+
 RunResult Run::Execute() {
   result_.seed = o_.seed;
   for (const SensorSpec& s : p_.station.spec.sensors)
@@ -554,6 +701,10 @@ RunResult Run::Execute() {
     data_.OffsetFixture(f.name, XyzRpy(dp, dr));
   }
   for (const Instruction& in : p_.program) {
+    if (in.kind == Instruction::Kind::kParallel) {
+      log_arm_ = ArmIndex(in.branches.front().front().arm);
+      break;
+    }
     if (in.kind != Instruction::Kind::kWait) {
       log_arm_ = ArmIndex(in.arm);
       break;
@@ -575,9 +726,10 @@ RunResult Run::Execute() {
   try {
     data_.Start();
     for (const Instruction& in : p_.program) {
-      const bool ok = in.kind != Instruction::Kind::kSkill ? Native(in)
-                      : in.skill->two_arm()           ? TwoArmSkill(in)
-                                                      : Skill(in);
+      const bool ok = in.kind == Instruction::Kind::kParallel ? Parallel(in)
+                      : in.kind != Instruction::Kind::kSkill  ? Native(in)
+                      : in.skill->two_arm()                   ? TwoArmSkill(in)
+                                                              : Skill(in);
       if (!ok) break;
     }
   } catch (const SimulationError& e) {

@@ -69,8 +69,8 @@ Project LoadProject(const std::string& path_in) {
 
   const std::vector<Element> progs = root.Children("program");
   if (progs.size() != 1) root.Fail("program", "exactly one <program> is required");
-  progs[0].AllowChildren({"movej", "movel", "grip", "release", "wait", "skill"});
-  for (const Element& e : progs[0].Children()) {
+  progs[0].AllowChildren({"movej", "movel", "grip", "release", "wait", "skill", "parallel"});
+  auto parse = [&](const Element& e) {
     const std::string kind = e.Name();
     Instruction in;
     in.line = e.line();
@@ -196,7 +196,40 @@ Project LoadProject(const std::string& path_in) {
       in.skill = sm;
       in.label = "skill " + sm->name;
     }
-    p.program.push_back(std::move(in));
+    return in;
+  };
+  for (const Element& e : progs[0].Children()) {
+    if (e.Name() != "parallel") {
+      p.program.push_back(parse(e));
+      continue;
+    }
+    // Arms working at the same time (thesis 3.3): one sequence of native instructions per arm.
+    e.AllowAttributes({});
+    e.AllowChildren({"sequence"});
+    Instruction par;
+    par.kind = Instruction::Kind::kParallel;
+    par.line = e.line();
+    par.label = "parallel";
+    std::vector<std::string> arms;
+    for (const Element& q : e.Children("sequence")) {
+      q.AllowAttributes({"arm"});
+      q.AllowChildren({"movej", "movel", "grip", "release", "wait"});
+      const std::string arm = q.String("arm");
+      CheckArm(S, q, arm);
+      for (const std::string& other : arms)
+        if (other == arm) q.Fail("@arm", "two sequences for " + arm);
+      arms.push_back(arm);
+      std::vector<Instruction> seq;
+      for (const Element& c : q.Children()) {
+        Instruction in = parse(c);
+        if (in.kind == Instruction::Kind::kWait) in.arm = arm;
+        if (in.arm != arm) c.Fail("@arm", "is " + in.arm + " in the sequence of " + arm);
+        seq.push_back(std::move(in));
+      }
+      par.branches.push_back(std::move(seq));
+    }
+    if (par.branches.size() < 2) e.Fail("sequence", "a <parallel> needs sequences for two arms");
+    p.program.push_back(std::move(par));
   }
   for (const Element& s : root.Children("success")) {
     s.AllowChildren({"pose"});

@@ -14,7 +14,7 @@ namespace fc {
 inline constexpr int kProjectFormatVersion = 1;
 
 struct Instruction {
-  enum class Kind { kMoveJ, kMoveL, kGrip, kRelease, kWait, kSkill };
+  enum class Kind { kMoveJ, kMoveL, kGrip, kRelease, kWait, kSkill, kParallel };
   Kind kind = Kind::kWait;
   std::string arm;                 // "<robot>/<arm>"
   std::string arm2;                // Skill: the second arm of a two-arm skill
@@ -33,6 +33,7 @@ struct Instruction {
   std::string grasp_truth;         // Skill: a frame on the held part where the skill's f2
                                    // really is (reports compare grasp estimates with it)
   std::string label;               // shown in logs: "movel grasp_box", "skill box_in_fixture"
+  std::vector<std::vector<Instruction>> branches;  // Parallel: one native sequence per arm
   int line = 0;
 };
 

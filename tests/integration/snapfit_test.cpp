@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
 #include "backend/skills/executor.h"
+#include "station/errors.h"
 
 namespace fc {
 namespace {
@@ -233,6 +236,18 @@ TEST(DualArmLiftTest, TwoChainsMoveTheBoxRigidlyWithBothArms) {
       EXPECT_EQ(s.arm, "yumi/left+yumi/right");
     }
   EXPECT_EQ(states, (std::vector<std::string>{"lift", "turn", "set-down", "relax"}));
+  // The <parallel> block: both arms' approaches run at the same time.
+  ASSERT_GE(r.steps.size(), 2u);
+  EXPECT_EQ(r.steps[0].arm, "yumi/left");
+  EXPECT_EQ(r.steps[1].arm, "yumi/right");
+  EXPECT_LT(r.steps[1].t_start, r.steps[0].t_end);
+  double left_busy = 0.0, right_busy = 0.0, grips_done = 0.0;
+  for (const StepRecord& s : r.steps) {
+    if (s.kind != "native") break;
+    (s.arm == "yumi/left" ? left_busy : right_busy) += s.t_end - s.t_start;
+    grips_done = std::max(grips_done, s.t_end);
+  }
+  EXPECT_LT(grips_done, 0.7 * (left_busy + right_busy));  // faster than one after the other
   ASSERT_EQ(r.initial_part_poses.size(), 1u);
   ASSERT_EQ(r.final_part_poses.size(), 1u);
   const Isometry3& X0 = r.initial_part_poses[0].second;
@@ -283,6 +298,47 @@ TEST(ShieldcanTest, TrialsSucceedMostlyAndFailTheThesisWays) {
     EXPECT_TRUE(corner_missed || not_pressed) << "seed " << seed << ": " << r.outcome;
   }
   EXPECT_GE(ok, 6);
+}
+
+}  // namespace
+}  // namespace fc
+
+namespace fc {
+namespace {
+
+std::string LoadError(const std::string& from, const std::string& to) {
+  namespace fs = std::filesystem;
+  const fs::path src = kProjects + "dual-arm-lift-yumi";
+  const fs::path dir = fs::temp_directory_path() / ("fc-parallel-" + std::to_string(std::hash<std::string>()(to)));
+  fs::remove_all(dir);
+  fs::copy(src, dir, fs::copy_options::recursive);
+  std::ifstream in(dir / "project.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t p = xml.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  xml.replace(p, from.size(), to);
+  std::ofstream(dir / "project.xml") << xml;
+  try {
+    LoadProject(dir.string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParallelProgramTest, BadSequencesNameFileLineAndField) {
+  EXPECT_NE(LoadError("<sequence arm=\"yumi/right\">", "<sequence arm=\"yumi/left\">")
+                .find("@arm: two sequences for yumi/left"),
+            std::string::npos);
+  EXPECT_NE(LoadError("<movej arm=\"yumi/right\" target=\"above_right\" tool=\"gripper_right\"",
+                      "<movej arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\"")
+                .find("is yumi/left in the sequence of yumi/right"),
+            std::string::npos);
+  const std::string e = LoadError("<grip arm=\"yumi/right\" part=\"long_box\"/>",
+                                  "<skill arm=\"yumi/right\" file=\"x.xml\" sensor=\"table_ft\"/>");
+  EXPECT_NE(e.find("project.xml:19: project/program/parallel/sequence/skill: unknown element"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace
