@@ -343,3 +343,35 @@ TEST(ParallelProgramTest, BadSequencesNameFileLineAndField) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(PegInHoleTest, TiltedApproachTurnsBackToUprightTowardTheTargetQuaternion) {
+  const Project p = LoadProject(kProjects + "peg-in-hole-yumi");
+  RunOptions o;
+  o.seed = 1;
+  const RunResult r = RunProject(p, SimCell::Create(p.station), o);
+  ASSERT_TRUE(r.success) << r.outcome;
+  // In "upright" the three rotations turn together: rx goes from the 10 degree tilt to 0
+  // while ry and rz stay near 0 (the shortest rotation, not one Euler angle after another).
+  double rx_start = 0.0, rx_end = 0.0, off_axis = 0.0;
+  bool in_state = false;
+  for (const RunSample& s : r.samples) {
+    if (s.step < 0 || r.steps[s.step].name != "upright") {
+      if (in_state) break;
+      continue;
+    }
+    if (!in_state) rx_start = s.y[3];
+    in_state = true;
+    rx_end = s.y[3];
+    off_axis = std::max(off_axis, std::max(std::abs(s.y[4]), std::abs(s.y[5])));
+  }
+  EXPECT_LT(rx_start, -8.0 * M_PI / 180.0);
+  EXPECT_GT(rx_end, -0.6 * M_PI / 180.0);
+  EXPECT_LT(off_axis, 1.0 * M_PI / 180.0);
+  EXPECT_LT(r.criteria.at(0).position_error, 5e-4);  // at the bottom of the hole
+}
+
+}  // namespace
+}  // namespace fc
