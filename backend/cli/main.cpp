@@ -54,7 +54,7 @@ fc::SearchLearning LoadLearning(const std::string& path) {
 
 // Trials one after the other with learning: the first run searches at the nominal speeds,
 // later runs fast where no contact is expected. Writes learning.png (thesis Fig. 4.3).
-void ReportLearning(const fc::Project& project, const std::shared_ptr<const fc::SimCell>& cell,
+bool ReportLearning(const fc::Project& project, const std::shared_ptr<const fc::SimCell>& cell,
                     const std::vector<fc::RunResult>& runs, fc::SearchLearning* learning,
                     const std::string& out) {
   int first_fast = -1;
@@ -64,7 +64,7 @@ void ReportLearning(const fc::Project& project, const std::shared_ptr<const fc::
   if (first_fast < 0) {
     std::cout << "learning: no run searched fast yet (each search needs "
               << fc::SearchScheduleParams().min_executions << " recorded contacts)\n";
-    return;
+    return false;
   }
   // The first trial again, now with what was learned: the same seed, so the same part poses.
   const fc::RunResult& before = runs.front();
@@ -92,6 +92,7 @@ void ReportLearning(const fc::Project& project, const std::shared_ptr<const fc::
             << (n ? sum / n : 0.0) << " s mean over the " << n
             << " successful runs with learned searches (from trial " << first_fast + 1 << ")\n"
             << "learning plot: " << (fs::path(out) / "learning.png").string() << "\n";
+  return true;
 }
 
 int RunCommand(const std::string& project_path, const std::string& out, uint64_t seed, int trials,
@@ -142,7 +143,16 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
   for (std::thread& t : pool) t.join();
   if (!error.empty()) throw std::runtime_error(error);
   const fc::TrialsSummary s = fc::SummarizeTrials(runs);
-  const fc::TrialsReportFiles files = fc::WriteTrialsReport(project, runs, s, out);
+  std::vector<fc::HtmlImage> extra;
+  if (!learn_path.empty()) {
+    fs::create_directories(out);
+    if (ReportLearning(project, cell, runs, &learning, out))
+      extra.push_back({"State sequence without and with the learned box location (thesis "
+                       "Fig. 4.3): the first trial's seed again after the trials.",
+                       (fs::path(out) / "learning.png").string()});
+    learning.Save(learn_path);
+  }
+  const fc::TrialsReportFiles files = fc::WriteTrialsReport(project, runs, s, out, extra);
   // Full reports for the first trial and for every failure; the summary has the rest.
   for (const fc::RunResult& r : runs)
     if (!r.success || r.seed == seed)
@@ -152,10 +162,6 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
             << s.cycle_min << ", max " << s.cycle_max << ")\n";
   for (const fc::FailureGroupStats& g : s.failure_reasons)
     std::cout << "  " << g.count << " x " << g.reason << "\n";
-  if (!learn_path.empty()) {
-    ReportLearning(project, cell, runs, &learning, out);
-    learning.Save(learn_path);
-  }
   std::cout << "report: " << files.html << "\n";
   return s.successes == s.trials ? kExitOk : kExitTaskFailed;
 }

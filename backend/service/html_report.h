@@ -11,10 +11,6 @@
 namespace fc {
 
 // A PNG shown in the page.
-struct HtmlImage {
-  std::string caption;   // shown under the image
-  std::string png_path;  // read when the page is made
-};
 
 // Replaces & < > " ' by their character references (safe in text and in quoted attributes).
 std::string HtmlEscape(const std::string& text);

@@ -706,7 +706,8 @@ TrialsSummary SummarizeTrials(const std::vector<RunResult>& runs) {
 }
 
 TrialsReportFiles WriteTrialsReport(const Project& project, const std::vector<RunResult>& runs,
-                                    const TrialsSummary& s, const std::string& dir) {
+                                    const TrialsSummary& s, const std::string& dir,
+                                    const std::vector<HtmlImage>& extra_images) {
   fs::create_directories(dir);
   TrialsReportFiles files;
   files.json = (fs::path(dir) / "report.json").string();
@@ -784,10 +785,14 @@ TrialsReportFiles WriteTrialsReport(const Project& project, const std::vector<Ru
   }
   RenderPlotPng(spec, files.png);
   WriteText(files.html,
-            TrialsReportHtml(project, runs, s,
-                             {{"Cycle time of each trial (failed ones in red) and the seat error "
-                               "against its tolerance.",
-                               files.png}}));
+            TrialsReportHtml(project, runs, s, [&] {
+              std::vector<HtmlImage> images = {
+                  {"Cycle time of each trial (failed ones in red) and the seat error against its "
+                   "tolerance.",
+                   files.png}};
+              images.insert(images.end(), extra_images.begin(), extra_images.end());
+              return images;
+            }()));
   return files;
 }
 

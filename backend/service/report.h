@@ -118,8 +118,16 @@ struct TrialsReportFiles {
   std::string json, png, html;  // png: trials.png
 };
 // Writes report.json (summary + per-trial table), trials.png and report.html into `dir`.
+// An image of a report page: a PNG file and its caption.
+struct HtmlImage {
+  std::string caption;   // shown under the image
+  std::string png_path;  // read when the page is made
+};
+
+// extra_images: more plots for report.html (e.g. learning.png), after trials.png.
 TrialsReportFiles WriteTrialsReport(const Project& project, const std::vector<RunResult>& runs,
-                                    const TrialsSummary& summary, const std::string& dir);
+                                    const TrialsSummary& summary, const std::string& dir,
+                                    const std::vector<HtmlImage>& extra_images = {});
 
 // Groups a failure reason: every number that stands on its own ("10.0 s", "= -6.27",
 // "1e-05") becomes "#", so that the same cause collects together; digits inside names

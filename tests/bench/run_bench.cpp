@@ -1,6 +1,7 @@
 // Benchmarks of the headless run (README: "Benchmarks").
-//   BM_BoxInFixtureRun: one seeded run of projects/box-in-fixture without writing the report;
-//     counter real_time_factor = simulated time / wall time on one core (target >= 20).
+//   BM_BoxInFixtureRun, BM_SnapfitYumiRun, BM_SnapfitIrb140Run, BM_DualArmLiftRun: one seeded
+//     run of the stock project without writing the report; counter real_time_factor =
+//     simulated time / wall time on one core (target >= 20).
 //   BM_ItascTick: one velocity-level iTaSC tick for YuMi's 7-DOF left arm (target <= 20 us).
 
 #include <benchmark/benchmark.h>
@@ -14,8 +15,10 @@
 
 namespace {
 
-void BM_BoxInFixtureRun(benchmark::State& state) {
-  const fc::Project project = fc::LoadProject(std::string(FC_SOURCE_DIR) + "/projects/box-in-fixture");
+// One seeded run of a stock project (report not written); counter real_time_factor =
+// simulated time / wall time on one core.
+void RunProjectBench(benchmark::State& state, const char* name) {
+  const fc::Project project = fc::LoadProject(std::string(FC_SOURCE_DIR) + "/projects/" + name);
   const auto cell = fc::SimCell::Create(project.station);
   double sim = 0.0, wall = 0.0;
   uint64_t seed = 1;
@@ -32,7 +35,14 @@ void BM_BoxInFixtureRun(benchmark::State& state) {
   state.counters["real_time_factor"] = sim / wall;
   state.counters["sim_s_per_run"] = sim / state.iterations();
 }
+void BM_BoxInFixtureRun(benchmark::State& state) { RunProjectBench(state, "box-in-fixture"); }
 BENCHMARK(BM_BoxInFixtureRun)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+void BM_SnapfitYumiRun(benchmark::State& state) { RunProjectBench(state, "snapfit-yumi"); }
+BENCHMARK(BM_SnapfitYumiRun)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+void BM_SnapfitIrb140Run(benchmark::State& state) { RunProjectBench(state, "snapfit-irb140"); }
+BENCHMARK(BM_SnapfitIrb140Run)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+void BM_DualArmLiftRun(benchmark::State& state) { RunProjectBench(state, "dual-arm-lift-yumi"); }
+BENCHMARK(BM_DualArmLiftRun)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 void BM_ItascTick(benchmark::State& state) {
   const fc::RobotModel robot =
