@@ -286,18 +286,22 @@ TEST(ShieldcanTest, TrialsSucceedMostlyAndFailTheThesisWays) {
       if (s.kind == "skill") states.push_back(s.name);
     if (r.success) {
       ++ok;
-      EXPECT_EQ(states, (std::vector<std::string>{"z-search", "y-search", "x-search", "corner-search",
-                                                  "rotate", "press", "relax"}));
+      // (a recovery loop, retry-lift and retry-back, may come between the first searches)
+      ASSERT_GE(states.size(), 7u);
+      EXPECT_EQ(states.front(), "z-search");
+      EXPECT_EQ(std::vector<std::string>(states.end() - 5, states.end()),
+                (std::vector<std::string>{"x-search", "corner-search", "rotate", "press", "relax"}));
       EXPECT_LT(r.criteria.at(0).position_error, 3e-4);
       continue;
     }
     const bool corner_missed = r.outcome.find("timeout: state y-search") != std::string::npos ||
+                               r.outcome.find("no socket wall found") != std::string::npos ||
                                r.outcome.find("timeout: state x-search") != std::string::npos ||
                                r.outcome.find("timeout: state corner-search") != std::string::npos;
     const bool not_pressed = r.outcome.find("from socket_seat") != std::string::npos;
     EXPECT_TRUE(corner_missed || not_pressed) << "seed " << seed << ": " << r.outcome;
   }
-  EXPECT_GE(ok, 6);
+  EXPECT_GE(ok, 8);
 }
 
 }  // namespace

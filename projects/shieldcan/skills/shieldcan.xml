@@ -22,7 +22,22 @@
   <state id="y-search" frame="f1" tool="corner" timeout="3">
     <velocity dir="y" value="3" unit="mm/s" learn="true"/>
     <force dir="z" value="0.8" unit="N" impedance="press"/>
-    <transition to="x-search"><force dir="y" le="-1.5" unit="N"/></transition>
+    <transition to="x-search"><force dir="y" le="-0.9" unit="N"/></transition>
+    <!-- recovery: 6 mm without meeting the socket means the can rode over its wall (the
+         threshold is low, 0.9 N, because the can climbs the 0.8 mm wall at about 1 N) -->
+    <transition to="fail" reason="no socket wall found in y after two retries">
+      <all><travel dir="y" ge="6" unit="mm"/><counter name="retries" ge="2"/></all>
+    </transition>
+    <transition to="retry-lift"><travel dir="y" ge="6" unit="mm"/><increment counter="retries"/></transition>
+  </state>
+  <!-- recovery loop: lift off, go back to the start in y, search down again -->
+  <state id="retry-lift" frame="f1" tool="corner" timeout="2">
+    <velocity dir="z" value="5" unit="mm/s"/>
+    <transition to="retry-back"><travel dir="z" ge="1.5" unit="mm"/></transition>
+  </state>
+  <state id="retry-back" frame="f1" tool="corner" timeout="4">
+    <velocity dir="y" value="-5" unit="mm/s"/>
+    <transition to="z-search"><travel dir="y" le="-6.5" unit="mm"/></transition>
   </state>
   <!-- 5: negative f1 x until the can's +x wall meets the socket's +x side -->
   <state id="x-search" frame="f1" tool="corner" timeout="3">
