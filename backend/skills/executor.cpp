@@ -54,7 +54,7 @@ class Run {
   bool Parallel(const Instruction& in);
   // Native instructions split for parallel arms: Start issues the command, Poll (after each
   // tick) says whether it has finished; a failure is reported through Fail.
-  void StartNative(const Instruction& in);
+  void StartNative(const Instruction& in, const std::string& field_prefix);
   enum class Poll { kRunning, kDone, kFailed };
   Poll PollNative(const Instruction& in, double t_start);
   // The controller's idea of a sensor's pose: a table sensor's from the station, a wrist
@@ -165,64 +165,17 @@ bool Run::TickAndLog() {
 
 bool Run::Native(const Instruction& in) {
   BeginStep(in.label, "native", "", in.arm);
-  const int a = in.kind == Instruction::Kind::kWait ? -1 : ArmIndex(in.arm);
   try {
-    switch (in.kind) {
-      case Instruction::Kind::kMoveJ: {
-        ArmVector q_target;
-        if (!in.target.empty()) {
-          const CellArm& ca = cell_->arm(a);
-          const RobotModel& rm = p_.station.robots[ca.robot];
-          const Isometry3 X_BT = ca.X_WB.inverse() * p_.station.NominalFramePose(in.target);
-          ArmVector q_ref, qd_ref;
-          data_.HandoverReference(a, &q_ref, &qd_ref);
-          const IkResult ik = SolveIk(rm, rm.arms[ca.arm], ca.chain, X_BT,
-                                      p_.station.FindTool(in.tool)->X_ET, q_ref);
-          if (!ik.converged)
-            throw InputError(p_.file, in.line, "project/program/movej/@target",
-                             "target '" + in.target + "' is not reachable by " + in.arm);
-          q_target = ik.q;
-        } else {
-          q_target = Eigen::Map<const Eigen::VectorXd>(in.q_target.data(), in.q_target.size());
-        }
-        data_.MoveJ(a, q_target, in.speed);
-        while (!data_.MotionDone(a))
-          if (!TickAndLog()) return false;
-        break;
+    const double t0 = data_.time();
+    StartNative(in, "project/program/");
+    while (true) {
+      const Poll p = PollNative(in, t0);
+      if (p == Poll::kFailed) {
+        EndStep("gripper closed on nothing");
+        return false;
       }
-      case Instruction::Kind::kMoveL:
-        data_.MoveL(a, p_.station.NominalFramePose(in.target), p_.station.FindTool(in.tool)->X_ET,
-                    in.speed, in.rot_speed);
-        while (!data_.MotionDone(a))
-          if (!TickAndLog()) return false;
-        break;
-      case Instruction::Kind::kGrip:
-        data_.SetGraspOffset(a, in.grasp_offset);
-        data_.Grip(a, in.part);
-        TickAndLog();
-        while (!data_.GripperSettled(a))
-          if (!TickAndLog()) return false;
-        if (!data_.Holding(a)) {
-          EndStep("gripper closed on nothing");
-          Fail("grip " + in.part + ": the part is not between the fingers");
-          return false;
-        }
-        break;
-      case Instruction::Kind::kRelease:
-        data_.Release(a);
-        TickAndLog();
-        while (!data_.GripperSettled(a))
-          if (!TickAndLog()) return false;
-        break;
-      case Instruction::Kind::kWait: {
-        const double t_end = data_.time() + in.duration;
-        while (data_.time() < t_end - 1e-9)
-          if (!TickAndLog()) return false;
-        break;
-      }
-      case Instruction::Kind::kSkill:
-      case Instruction::Kind::kParallel:
-        FC_DEMAND(false);
+      if (p == Poll::kDone) break;
+      if (!TickAndLog()) return false;
     }
   } catch (const InputError& e) {
     EndStep("error");
@@ -533,7 +486,8 @@ bool Run::TwoArmSkill(const Instruction& in) {
   return ok;
 }
 
-void Run::StartNative(const Instruction& in) {
+void Run::StartNative(const Instruction& in, const std::string& field_prefix) {
+  if (in.kind == Instruction::Kind::kWait) return;
   const int a = ArmIndex(in.arm);
   switch (in.kind) {
     case Instruction::Kind::kMoveJ: {
@@ -547,7 +501,7 @@ void Run::StartNative(const Instruction& in) {
         const IkResult ik = SolveIk(rm, rm.arms[ca.arm], ca.chain, X_BT,
                                     p_.station.FindTool(in.tool)->X_ET, q_ref);
         if (!ik.converged)
-          throw InputError(p_.file, in.line, "project/program/parallel/sequence/movej/@target",
+          throw InputError(p_.file, in.line, field_prefix + "movej/@target",
                            "target '" + in.target + "' is not reachable by " + in.arm);
         q_target = ik.q;
       } else {
@@ -576,6 +530,8 @@ void Run::StartNative(const Instruction& in) {
 }
 
 Run::Poll Run::PollNative(const Instruction& in, double t_start) {
+  if (in.kind == Instruction::Kind::kWait)
+    return data_.time() >= t_start + in.duration - 1e-9 ? Poll::kDone : Poll::kRunning;
   const int a = ArmIndex(in.arm);
   const bool ticked = data_.time() > t_start + 1e-9;  // the gripper needs one sample to start
   switch (in.kind) {
@@ -637,7 +593,7 @@ bool Run::Parallel(const Instruction& par) {
         result_.steps.push_back(r);
         b.step = static_cast<int>(result_.steps.size()) - 1;
         b.t_start = data_.time();
-        StartNative(in);
+        StartNative(in, "project/program/parallel/sequence/");
       }
       if (all_done) break;
       log_step_ = -1;
