@@ -4,24 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-
 #include "backend/control/itasc.h"
 #include "backend/control/multi_chain.h"
 #include "station/robot_model.h"
 
-extern "C" void* __libc_malloc(size_t size);
+#include "tests/support/malloc_counter.h"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-extern "C" void* malloc(size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_malloc(size);
-}
+using fc::test::g_allocations;
+using fc::test::g_counting;
 
 namespace fc {
 namespace {
