@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- Snapfit (thesis 3.2-3.3, 4.4) on an ABB IRB140 with a parallel gripper: the same bottom box
-     and switch as projects/snapfit-yumi. The thesis' IRB140 had a wrist F/T sensor; here the
-     box stands on a table F/T sensor as on YuMi, so the two robots differ only in the arm.
+     and switch as projects/snapfit-yumi. As in the thesis (3.3) the IRB140 senses the contact
+     with a wrist F/T sensor between its flange and the gripper; the table sensor under the
+     box stays for the report's comparison.
      World = the IRB140's base frame on the table, table top z = 0. Units: metres, kilograms,
      degrees (rpy_deg, R = Rz Ry Rx).
 
@@ -25,6 +26,9 @@
           force_noise="0.03" torque_noise="0.0008" height="0.03"/>
 
   <!-- fixture frame: the box's bottom centre; the slot runs along y -->
+  <!-- ATI Mini40-like wrist sensor (thesis 2.3) at the flange -->
+  <sensor name="wrist_ft" type="ft" mount="irb140/irb140" xyz="0 0 0" rpy_deg="0 0 0"
+          force_noise="0.05" torque_noise="0.002" height="0.02"/>
   <fixture name="bottom_box" mount="table_ft" material="box_clamped" xyz="0 0 0" rpy_deg="0 0 0">
     <!-- base, the front slab (one box under the whole landing area: no seams to slide
          over), the slot's side walls and its far end -->
