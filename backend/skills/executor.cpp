@@ -203,7 +203,6 @@ bool Run::Skill(const Instruction& in) {
   const double h = cell_->sample_time();
   Vector6 y_start = Vector6::Zero();
   KinematicChain chain_prev;
-  std::map<std::string, Isometry3> tool_estimate;  // tools corrected by a grasp estimate
   bool first = true;
   StateMonitor monitor;
   monitor.Start();
@@ -214,8 +213,7 @@ bool Run::Skill(const Instruction& in) {
     const SkillState& st = sm.states[si];
     KinematicChain chain;
     chain.X_WO1 = ca.X_WB * st.X_RF1;
-    const auto est = tool_estimate.find(st.tool);
-    chain.X_EF2 = est != tool_estimate.end() ? est->second : st.X_ET;
+    chain.X_EF2 = st.X_ET;
     ctrl.SetChain(chain);
     if (first || !chain.X_WO1.isApprox(chain_prev.X_WO1) || !chain.X_EF2.isApprox(chain_prev.X_EF2)) {
       if (sm.level == ControlLevel::kAcceleration)  // the hand-over keeps the joint speeds
@@ -288,7 +286,7 @@ bool Run::Skill(const Instruction& in) {
         break;
       }
       if (rebase) {
-        // Held outputs keep the place they had, now in the corrected chain's coordinates.
+        // Held outputs keep the place they had, now in the corrected model's coordinates.
         for (int i = 0; i < 6; ++i)
           if (st.outputs[i].kind == OutputSpec::Kind::kHold)
             ctrl.SetConstraint(i, sm.Constraint(si, i, ctrl.y()[i]));
@@ -315,13 +313,13 @@ bool Run::Skill(const Instruction& in) {
         g.converged = kf->converged();
         result_.grasp_estimates.push_back(g);
         if (kf->converged() && !grasp_applied) {
-          // The converged estimate replaces the nominal tool for the rest of the skill (the
-          // uncertainty coordinates fed back, thesis 4.2); held outputs are re-based.
-          KinematicChain c = ctrl.chain();
-          c.X_EF2 = WithGraspOffset(c.X_EF2, kf->control_estimate());
-          ctrl.SetChain(c);
-          tool_estimate[st.tool] = c.X_EF2;
-          chain_prev = c;
+          // Once the covariance has settled the estimate is used for control (thesis 4.4,
+          // Fig. 4.4's green line): fed back as the grasp's uncertainty coordinates
+          // chi_u2 = -(s - s_guess) (3.9) for the rest of the skill. Held outputs are re-based.
+          UncertaintyEstimate u;
+          u.chi_u[7] = -(kf->estimate()[0] - kf->initial_guess()[0]);
+          u.chi_u[8] = -(kf->estimate()[1] - kf->initial_guess()[1]);
+          ctrl.SetUncertainty(u);
           grasp_applied = true;
           rebase = true;  // after the next model update
         }
