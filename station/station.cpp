@@ -147,7 +147,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     spec.sensors.push_back(s);
   }
   for (const Element& e : root.Children("fixture")) {
-    e.AllowAttributes({"name", "mount", "material", "xyz", "rpy_deg"});
+    e.AllowAttributes({"name", "mount", "material", "xyz", "rpy_deg", "conveyor_velocity"});
     e.AllowChildren({"box", "cylinder", "sphere", "capsule", "latch", "uncertainty"});
     FixtureSpec f;
     f.name = e.String("name");
@@ -157,6 +157,9 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     f.X_MF = e.Pose();
     f.shapes = ParseShapes(e);
     f.uncertainty = ParseUncertainty(e);
+    f.conveyor_velocity = e.Vec3("conveyor_velocity", Vector3::Zero());
+    if (f.IsConveyor() && f.mount != "world")
+      e.Fail("@conveyor_velocity", "a conveyor is mounted on the world");
     for (const Element& l : e.Children("latch")) {
       l.AllowAttributes({"name", "xyz", "rpy_deg", "axis", "stiffness", "damping", "preload",
                          "travel", "mass"});
@@ -280,7 +283,9 @@ std::string WriteStationSpec(const StationSpec& spec) {
       << FormatNumber(x.height) << "\"/>\n";
   for (const FixtureSpec& f : spec.fixtures) {
     s << "  <fixture name=\"" << f.name << "\" mount=\"" << f.mount << "\" material=\""
-      << f.material << "\" " << FormatPoseAttributes(f.X_MF) << ">\n";
+      << f.material << "\" " << FormatPoseAttributes(f.X_MF);
+    if (f.IsConveyor()) s << " conveyor_velocity=\"" << FormatVector(f.conveyor_velocity) << "\"";
+    s << ">\n";
     shapes(f.shapes);
     for (const LatchSpec& L : f.latches) {
       s << "    <latch name=\"" << L.name << "\" " << FormatPoseAttributes(L.X_FL) << " axis=\""
@@ -388,6 +393,15 @@ Isometry3 StationModel::FixturePose(const FixtureSpec& f) const {
   FC_DEMAND(s != nullptr);
   // The fixture stands on top of the sensor body.
   return SensorPose(*s) * Isometry3(Eigen::Translation3d(0, 0, s->height)) * f.X_MF;
+}
+
+Vector3 StationModel::FrameVelocity(const std::string& name) const {
+  const FrameSpec* f = FindFrame(name);
+  if (f == nullptr) return Vector3::Zero();
+  NominalFramePose(name);  // rejects cycles
+  if (FindFrame(f->attached_to) != nullptr) return FrameVelocity(f->attached_to);
+  if (const FixtureSpec* x = FindFixture(f->attached_to)) return x->conveyor_velocity;
+  return Vector3::Zero();
 }
 
 Isometry3 StationModel::NominalFramePose(const std::string& name) const {

@@ -92,6 +92,9 @@ struct FixtureSpec {
   std::vector<ShapeSpec> shapes;
   std::vector<LatchSpec> latches;
   PoseUncertaintySpec uncertainty;          // e.g. a box clamped in a fixture, not exactly
+  Vector3 conveyor_velocity = Vector3::Zero();  // a conveyor: moves at this velocity in the
+                                             // world from t = 0 on [m/s] (mount world, rigid)
+  bool IsConveyor() const { return !conveyor_velocity.isZero(); }
   int line = 0;
 };
 
@@ -165,6 +168,9 @@ struct StationModel {
   Isometry3 NominalFramePose(const std::string& frame) const;
   // Nominal world pose of a fixture's frame.
   Isometry3 FixturePose(const FixtureSpec& f) const;
+  // Velocity in the world of a frame that rides on a conveyor (directly or through other
+  // frames), zero for every other frame: the known coordinates chi_k of thesis 3.2.
+  Vector3 FrameVelocity(const std::string& frame) const;
   // World pose of a sensor frame; a wrist sensor's with its robot at the initial
   // configuration.
   Isometry3 SensorPose(const SensorSpec& s) const;

@@ -225,7 +225,15 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
     const MaterialSpec& m = st.Material(f.material);
     x << indent << "<body name=\"fixture/" << f.name << "\" " << PoseAttr(X_PF) << ">\n";
     if (with_site) x << indent << "  <site name=\"" << site_name << "\" size=\"0.005\"/>\n";
-    if (m.stiffness > 0.0) {
+    if (f.IsConveyor()) {
+      // A conveyor: a heavy slide along its velocity that the cell drives kinematically (its
+      // joint speed is set every step, so contacts see the belt moving and friction carries
+      // the parts on it); no compliant mount.
+      const Vector3 axis = X_PF.linear().transpose() * f.conveyor_velocity.normalized();
+      x << indent << "  <inertial pos=\"0 0 0\" mass=\"5\" diaginertia=\"0.1 0.1 0.1\"/>\n"
+        << indent << "  <joint name=\"fixture/" << f.name << "/conveyor\" type=\"slide\" axis=\""
+        << Vec(axis) << "\" armature=\"1000\"/>\n";
+    } else if (m.stiffness > 0.0) {
       // Material compliance: the fixture sits on three stiff slide joints (x, y, z), with
       // travel enough for 50 N (or 10 mm).
       const double travel = std::max(0.01, 50.0 / m.stiffness);

@@ -216,6 +216,12 @@ SimCellData::SimCellData(std::shared_ptr<const SimCell> cell, uint64_t seed)
       rng_(seed) {
   const mjModel* m = m_.get();
   SetInitialState(cell_->station(), cell_->arms_, m, d_.get());
+  for (const FixtureSpec& f : cell_->station().spec.fixtures) {
+    if (!f.IsConveyor()) continue;
+    const int j = mj_name2id(m, mjOBJ_JOINT, ("fixture/" + f.name + "/conveyor").c_str());
+    FC_DEMAND(j >= 0);
+    conveyors_.emplace_back(j, f.conveyor_velocity);
+  }
   arms_.resize(cell_->arms_.size());
   for (size_t i = 0; i < arms_.size(); ++i) {
     const CellArm& a = cell_->arms_[i];
@@ -549,6 +555,12 @@ void SimCellData::PhysicsSubstep(int substep) {
   const mjModel* m = m_.get();
   mjData* d = d_.get();
   const double dt = cell_->options().physics_dt;
+  // Conveyors move from t = 0 on (not while the cell settles), driven kinematically.
+  for (const auto& [j, v] : conveyors_) {
+    const double speed = started_ ? v.norm() : 0.0;
+    d->qvel[m->jnt_dofadr[j]] = speed;
+    d->qpos[m->jnt_qposadr[j]] = started_ ? time_ * v.norm() + substep * dt * v.norm() : 0.0;
+  }
   const double alpha = 1.0 - std::exp(-2.0 * M_PI * cell_->options().velocity_filter_hz * dt);
   for (size_t i = 0; i < arms_.size(); ++i) {
     const CellArm& a = cell_->arms_[i];

@@ -236,6 +236,7 @@ class SimCellData {
   std::mt19937_64 rng_;
   double time_ = 0.0;
   bool started_ = false;
+  std::vector<std::pair<int, Vector3>> conveyors_;  // conveyor joint, velocity in the world
   std::vector<ArmState> arms_;
   std::vector<Vector6> ft_bias_;
   std::vector<std::deque<FtMeasurement>> ft_queue_;

@@ -203,6 +203,8 @@ bool Run::Skill(const Instruction& in) {
   const double h = cell_->sample_time();
   Vector6 y_start = Vector6::Zero();
   KinematicChain chain_prev;
+  Isometry3 X_RF1_prev = Isometry3::Identity();
+  Vector3 v_prev = Vector3::Zero();
   bool first = true;
   StateMonitor monitor;
   monitor.Start();
@@ -213,9 +215,15 @@ bool Run::Skill(const Instruction& in) {
     const SkillState& st = sm.states[si];
     KinematicChain chain;
     chain.X_WO1 = ca.X_WB * st.X_RF1;
+    chain.X_WO1.translation() += st.v_W_F1 * data_.time();  // a conveyor has moved since t = 0
     chain.X_EF2 = st.X_ET;
     ctrl.SetChain(chain);
-    if (first || !chain.X_WO1.isApprox(chain_prev.X_WO1) || !chain.X_EF2.isApprox(chain_prev.X_EF2)) {
+    // A new chain (another frame or tool) restarts the controller; a moving frame's drift
+    // since the last state does not.
+    const bool same_frame = st.X_RF1.isApprox(X_RF1_prev) && st.v_W_F1 == v_prev;
+    X_RF1_prev = st.X_RF1;
+    v_prev = st.v_W_F1;
+    if (first || !same_frame || !chain.X_EF2.isApprox(chain_prev.X_EF2)) {
       if (sm.level == ControlLevel::kAcceleration)  // the hand-over keeps the joint speeds
         ctrl.Reset(data_.ReadArm(a).q, first ? q_ref : ctrl.q_ref(),
                    first ? qd_ref : ctrl.qd_ref());
@@ -278,6 +286,14 @@ bool Run::Skill(const Instruction& in) {
           ctrl.SetConstraint(learn_out, c);
           commanded_speed = v;
         }
+      }
+      if (!st.v_W_F1.isZero()) {
+        // chi_k (thesis 3.2): o1 rides on a conveyor whose motion the station knows.
+        Isometry3 X_WO1 = ca.X_WB * st.X_RF1;
+        X_WO1.translation() += st.v_W_F1 * data_.time();
+        Vector6 V = Vector6::Zero();
+        V.head<3>() = st.v_W_F1;
+        ctrl.SetObjectMotion(X_WO1, V);
       }
       ctrl.Tick(m.q, m.qd, f.F_S_S, SensorPose(sensor), h);
       data_.CommandArm(a, ctrl.q_ref(), ctrl.qd_ref(), ArmVector::Zero(m.q.size()));

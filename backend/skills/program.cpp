@@ -173,7 +173,8 @@ Project LoadProject(const std::string& path_in) {
         if (b.Has("frame") == b.Has("tool")) b.Fail("", "bind needs exactly one of frame= or tool=");
         if (b.Has("frame")) {
           CheckFrame(S, b, "to", to);
-          bool used = sm->BindFrame(b.String("frame"), FrameInRobotBase(S, in.arm, to));
+          bool used = sm->BindFrame(b.String("frame"), FrameInRobotBase(S, in.arm, to),
+                                    S.FrameVelocity(to));
           for (const ChainDecl& c : sm->chains) used |= c.frame == b.String("frame");
           if (!used)
             b.Fail("@frame", "no state of the skill uses a frame '" + b.String("frame") + "'");

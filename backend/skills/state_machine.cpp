@@ -115,11 +115,13 @@ int StateMachine::FindState(const std::string& id) const {
   return -1;
 }
 
-bool StateMachine::BindFrame(const std::string& id, const Isometry3& X_RF1) {
+bool StateMachine::BindFrame(const std::string& id, const Isometry3& X_RF1,
+                             const Vector3& v_W_F1) {
   bool any = false;
   for (SkillState& s : states)
     if (s.motionframe == id) {
       s.X_RF1 = X_RF1;
+      s.v_W_F1 = v_W_F1;
       any = true;
     }
   return any;

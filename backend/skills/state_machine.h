@@ -86,7 +86,8 @@ struct SkillState {
   std::string name;                      // state id
   std::string motionframe;               // f1 id
   std::string tool;                      // f2 id
-  Isometry3 X_RF1 = Isometry3::Identity();  // motion frame in the robot base frame
+  Isometry3 X_RF1 = Isometry3::Identity();  // motion frame in the robot base frame (at t = 0)
+  Vector3 v_W_F1 = Vector3::Zero();      // its known velocity in the world (a conveyor: chi_k)
   Isometry3 X_ET = Isometry3::Identity();   // tool on the flange
   std::array<OutputSpec, 6> outputs;     // one-chain skills
   std::vector<std::array<OutputSpec, 6>> chain_outputs;  // two-arm skills: per ChainDecl
@@ -130,7 +131,8 @@ struct StateMachine {
   ConstraintSpec6 ChainConstraint(int state, int chain, int output, double y_hold) const;
   bool two_arm() const { return !chains.empty(); }
   // Replaces a frame or tool by id in every state (project bindings, thesis 6.4).
-  bool BindFrame(const std::string& id, const Isometry3& X_RF1);
+  bool BindFrame(const std::string& id, const Isometry3& X_RF1,
+                 const Vector3& v_W_F1 = Vector3::Zero());
   bool BindTool(const std::string& id, const Isometry3& X_ET);
 };
 

@@ -379,3 +379,49 @@ TEST(PegInHoleTest, TiltedApproachTurnsBackToUprightTowardTheTargetQuaternion) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+// Mean force along y in f1 (the belt's direction) over the last second of the press: the
+// drag of the fingers sliding on the box top, if they slide.
+double MeanDragWhilePressing(const RunResult& r) {
+  double t_end = 0.0;
+  for (const StepRecord& s : r.steps)
+    if (s.name == "press") t_end = s.t_end;
+  double sum = 0.0;
+  int n = 0;
+  for (const RunSample& s : r.samples)
+    if (s.step >= 0 && r.steps[s.step].name == "press" && s.t > t_end - 1.0) {
+      sum += s.F_y[1];
+      ++n;
+    }
+  return n ? sum / n : 0.0;
+}
+
+TEST(ConveyorTest, KnownCoordinatesLetThePressFollowTheBelt) {
+  // chi_k (thesis 3.2): f1 rides on the belt and its known velocity is fed forward, so the
+  // fingers stay put on the moving box. Without it (the same skill with f1 standing still)
+  // the held x-y outputs drag against the belt through friction.
+  Project p = LoadProject(kProjects + "conveyor-press-yumi");
+  const auto cell = SimCell::Create(p.station);
+  RunOptions o;
+  o.seed = 1;
+  const RunResult with = RunProject(p, cell, o);
+  ASSERT_TRUE(with.success) << with.outcome;
+  for (Instruction& in : p.program)
+    if (in.kind == Instruction::Kind::kSkill) {
+      auto sm = std::make_shared<StateMachine>(*in.skill);
+      for (SkillState& st : sm->states) st.v_W_F1.setZero();
+      in.skill = sm;
+    }
+  const RunResult without = RunProject(p, cell, o);
+  const double drag_with = std::abs(MeanDragWhilePressing(with));
+  const double drag_without = std::abs(MeanDragWhilePressing(without));
+  // sliding friction of the finger tips on cardboard: mu 0.5 of the 5 N press
+  EXPECT_GT(drag_without, 1.5) << drag_without;
+  EXPECT_LT(drag_with, 0.3 * drag_without) << drag_with << " vs " << drag_without;
+}
+
+}  // namespace
+}  // namespace fc
