@@ -1,6 +1,8 @@
-// End-to-end: the snapfit stock projects (thesis 3.2, 3.5, 4.4) run headless on YuMi and the
-// IRB140, snap the switch home through the latches, and learning the box location speeds the
-// IRB140's searches up. Times are checked in bands, never exactly.
+// End-to-end: the stock projects of thesis chapters 3-4 run headless and do what the thesis
+// says: the snapfit on YuMi and the IRB140 (3.2, 3.5) with learned searches (4.4), grasp-offset
+// estimation (4.4), the acceleration level, the dual-arm lift with parallel arms, the shield
+// can (3.4), the tilted peg-in-hole (3.3) and a conveyor (chi_k, 3.2). Times are checked in
+// bands, never exactly.
 
 #include <gtest/gtest.h>
 
