@@ -721,6 +721,8 @@ RunResult Run::Execute() {
     Isometry3 X_W_tf = p_.station.NominalFramePose(c.target_frame);
     if (const FixtureSpec* fx = p_.station.FindFixture(tf->attached_to))
       X_W_tf = data_.TrueBodyPose(cell_->FindFixtureBody(fx->name)) * tf->X_AF;
+    else if (p_.station.FindPart(tf->attached_to) != nullptr)  // part on part: relative
+      X_W_tf = data_.TruePartPose(tf->attached_to) * tf->X_AF;
     CriterionResult r;
     r.part_frame = c.part_frame;
     r.target_frame = c.target_frame;

@@ -427,3 +427,36 @@ TEST(ConveyorTest, KnownCoordinatesLetThePressFollowTheBelt) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(EstopRedButtonTest, BothArmsBuildTheRedButtonAssemblyAndStoreIt) {
+  // The red-button half of thesis 3.3's sequence (Table 3.1 rows: pick yellow case and red
+  // button at the same time, case into its fixture, align, insert the button, lift and turn
+  // with both arms, intermediate storage).
+  const Project p = LoadProject(kProjects + "estop-red-button");
+  RunOptions o;
+  o.seed = 1;
+  const RunResult r = RunProject(p, SimCell::Create(p.station), o);
+  ASSERT_TRUE(r.success) << r.outcome;
+  ASSERT_EQ(r.criteria.size(), 2u);
+  for (const CriterionResult& c : r.criteria) EXPECT_TRUE(c.ok) << c.part_frame;
+  // the picks overlap in time (one arm each)
+  EXPECT_EQ(r.steps[0].arm, "yumi/left");
+  EXPECT_EQ(r.steps[1].arm, "yumi/right");
+  EXPECT_LT(r.steps[1].t_start, r.steps[0].t_end);
+  // the skills ran on the arms the thesis names: align on the left, the insertion on the
+  // right, lift-turn-store on both
+  std::map<std::string, std::string> arm_of;
+  for (const StepRecord& s : r.steps)
+    if (s.kind == "skill") arm_of[s.skill] = s.arm;
+  EXPECT_EQ(arm_of["align"], "yumi/left");
+  EXPECT_EQ(arm_of["peg_in_hole"], "yumi/right");
+  EXPECT_EQ(arm_of["lift_turn_store"], "yumi/left+yumi/right");
+  EXPECT_GT(r.cycle_time_s, 15.0);
+  EXPECT_LT(r.cycle_time_s, 30.0);
+}
+
+}  // namespace
+}  // namespace fc
