@@ -11,6 +11,8 @@
 #include <QPolygonF>
 #include <QRectF>
 #include <QString>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -32,6 +34,17 @@ void EnsureGuiApplication() {
   std::call_once(once, [] {
     if (QCoreApplication::instance() != nullptr) return;
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Qt warns on every start when a headless process has no runtime directory; give it a
+    // private one (0700) under the temporary directory, as Qt itself would fall back to.
+    if (!qEnvironmentVariableIsSet("XDG_RUNTIME_DIR")) {
+      const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                        ("forcecell-runtime-" + std::to_string(::getuid()));
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      std::filesystem::permissions(dir, std::filesystem::perms::owner_all,
+                                   std::filesystem::perm_options::replace, ec);
+      if (!ec) qputenv("XDG_RUNTIME_DIR", QByteArray::fromStdString(dir.string()));
+    }
     static int argc = 1;
     static char arg0[] = "forcecell";
     static char* argv[] = {arg0, nullptr};
