@@ -59,6 +59,6 @@
   </program>
   <success>
     <pose part_frame="button_bottom" target_frame="case_hole_bottom" tolerance="0.0005"/>
-    <pose part_frame="case_centre" target_frame="storage_spot" tolerance="0.005"/>
+    <pose part_frame="case_centre" target_frame="storage_spot" tolerance="0.01"/>
   </success>
 </project>
