@@ -52,6 +52,13 @@ fc::SearchLearning LoadLearning(const std::string& path) {
   return fc::SearchLearning::Load(path);
 }
 
+// Writes the learned searches, creating the file's folder when needed.
+void SaveLearning(const fc::SearchLearning& learning, const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty()) fs::create_directories(dir);
+  learning.Save(path);
+}
+
 // Trials one after the other with learning: the first run searches at the nominal speeds,
 // later runs fast where no contact is expected. Writes learning.png (thesis Fig. 4.3).
 bool ReportLearning(const fc::Project& project, const std::shared_ptr<const fc::SimCell>& cell,
@@ -105,8 +112,8 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
     o.seed = seed;
     if (!learn_path.empty()) o.learning = &learning;
     const fc::RunResult r = fc::RunProject(project, cell, o);
-    if (!learn_path.empty()) learning.Save(learn_path);
     const fc::ReportFiles f = fc::WriteRunReport(project, r, out);
+    if (!learn_path.empty()) SaveLearning(learning, learn_path);
     std::cout << project.name << " seed " << seed << ": " << r.outcome << ", cycle time "
               << r.cycle_time_s << " s, peak F/T force " << r.peak_contact_force << " N\n";
     for (const fc::CriterionResult& c : r.criteria)
@@ -150,7 +157,7 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
       extra.push_back({"State sequence without and with the learned box location (thesis "
                        "Fig. 4.3): the first trial's seed again after the trials.",
                        (fs::path(out) / "learning.png").string()});
-    learning.Save(learn_path);
+    SaveLearning(learning, learn_path);
   }
   const fc::TrialsReportFiles files = fc::WriteTrialsReport(project, runs, s, out, extra);
   // Full reports for the first trial and for every failure; the summary has the rest.

@@ -137,6 +137,25 @@ TEST(CliTest, RunWritesReportAndExitsZero) {
     EXPECT_NE(s.str().find(key), std::string::npos) << key;
 }
 
+TEST(CliTest, LearnFileIsCreatedWithItsFolderAndReadBack) {
+  // --learn on single runs: the first creates the file (and its folder) after the report, the
+  // second reads it and adds its contacts.
+  const fs::path dir = fs::temp_directory_path() / "fc_cli_learn";
+  fs::remove_all(dir);
+  const std::string project = std::string(FC_SOURCE_DIR) + "/projects/snapfit-yumi";
+  const fs::path learn = dir / "nested" / "searches.txt";
+  for (int run = 1; run <= 2; ++run) {
+    const CliResult r = RunCli("run " + project + " --out " + (dir / "out").string() + " --seed " +
+                               std::to_string(run) + " --learn " + learn.string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "out" / "report.json"));
+  }
+  std::ifstream in(learn);
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_NE(s.str().find("\"snapfit/y-search\" n=2 "), std::string::npos) << s.str();
+}
+
 TEST(CliTest, EverySubcommandHasHelp) {
   for (const char* c : {"--help", "run --help", "skill --help", "skill validate --help"}) {
     const CliResult r = RunCli(c);
