@@ -26,8 +26,8 @@
 
   <!-- f1 rides on the belt: where the box's top centre is at t = 0 -->
   <frame name="box_top_on_belt" attached_to="belt" xyz="0 0.05 0.04" rpy_deg="0 0 0"/>
-  <!-- where the finger tips go first: 20 mm above the box top, tool z down -->
-  <frame name="press_above" attached_to="box_top_on_belt" xyz="0 -0.015 0.02" rpy_deg="180 0 0"/>
+  <!-- where the finger tips go first: 8 mm above the box top, tool z down -->
+  <frame name="press_above" attached_to="box_top_on_belt" xyz="0 -0.015 0.008" rpy_deg="180 0 0"/>
   <frame name="away" attached_to="world" xyz="0.35 0.15 0.15" rpy_deg="180 0 0"/>
 
   <tool name="gripper_left" robot="yumi" arm="left" xyz="0 0 0.1132" rpy_deg="0 0 0"/>

@@ -8,8 +8,9 @@
   <frame id="f1" xyz="0.4 0.1 0.04" rpy_deg="0 0 0"/>
   <tool id="tips" xyz="0 0 0.1357" rpy_deg="180 0 0"/>
   <impedance id="press" M="10" D="300"/>
-  <state id="z-search" frame="f1" tool="tips" timeout="4">
-    <velocity dir="z" value="-10" unit="mm/s"/>
+  <!-- slow: the box and the belt are rigid, so the contact's impact grows fast with speed -->
+  <state id="z-search" frame="f1" tool="tips" timeout="8">
+    <velocity dir="z" value="-4" unit="mm/s"/>
     <transition to="press"><force dir="z" ge="3" unit="N"/></transition>
   </state>
   <state id="press" frame="f1" tool="tips" timeout="3">
