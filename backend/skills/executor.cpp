@@ -52,6 +52,14 @@ class Run {
   bool Skill(const Instruction& in);
   bool TwoArmSkill(const Instruction& in);
   bool Parallel(const Instruction& in);
+  // The transition check of one sample: the monitor sees the outputs, their forces and the
+  // magnitude of the measured force at the skill's sensor.
+  TransitionCheck CheckState(const StateMachine& sm, StateMonitor* monitor, int state,
+                             const double* F_y, const double* y, int sensor);
+  // A fired transition: true to go on in *state (the next one), false when the skill ended
+  // (*ok false when it failed, with the reason).
+  bool FollowTransition(const StateMachine& sm, const TransitionCheck& c, int* state,
+                        int* transitions, bool* ok);
   // Native instructions split for parallel arms: Start issues the command, Poll (after each
   // tick) says whether it has finished; a failure is reported through Fail.
   void StartNative(const Instruction& in, const std::string& field_prefix);
@@ -340,12 +348,8 @@ bool Run::Skill(const Instruction& in) {
           rebase = true;  // after the next model update
         }
       }
-      MonitorInput mi;
-      mi.t = data_.time();
-      mi.F_y = ctrl.F_y().data();
-      mi.y = ctrl.y().data();
-      mi.f_norm = data_.ReadFt(sensor).F_S_S.head<3>().norm();
-      const TransitionCheck c = monitor.Check(sm, si, mi);
+      const TransitionCheck c =
+          CheckState(sm, &monitor, si, ctrl.F_y().data(), ctrl.y().data(), sensor);
       if (c.result == TransitionCheck::Result::kStay) continue;
       EndStep(c.reason, c.signal);
       // A rotation this state controlled is held where it ended from now on (rotations no
@@ -359,18 +363,7 @@ bool Run::Skill(const Instruction& in) {
         result_.learned_searches.push_back({learn_key, d, schedule && schedule->learned()});
         if (o_.learning != nullptr) o_.learning->Record(learn_key, d);
       }
-      if (c.result == TransitionCheck::Result::kNext) {
-        si = c.next_state;
-        if (++transitions > kMaxSkillTransitions) {
-          Fail("skill " + sm.name + ": more than " + std::to_string(kMaxSkillTransitions) +
-               " transitions (a recovery loop that never ends?)");
-          ok = false;
-        }
-      } else {
-        if (c.result != TransitionCheck::Result::kDone) {
-          Fail("skill " + sm.name + ": " + c.reason);
-          ok = false;
-        }
+      if (!FollowTransition(sm, c, &si, &transitions, &ok)) {
         active_ctrl_ = nullptr;
         data_.SetArmMode(a, ArmMode::kNative);
         return ok;
@@ -382,6 +375,33 @@ bool Run::Skill(const Instruction& in) {
   active_ctrl_ = nullptr;
   data_.SetArmMode(a, ArmMode::kNative);
   return ok;
+}
+
+TransitionCheck Run::CheckState(const StateMachine& sm, StateMonitor* monitor, int state,
+                                const double* F_y, const double* y, int sensor) {
+  MonitorInput mi;
+  mi.t = data_.time();
+  mi.F_y = F_y;
+  mi.y = y;
+  mi.f_norm = data_.ReadFt(sensor).F_S_S.head<3>().norm();
+  return monitor->Check(sm, state, mi);
+}
+
+bool Run::FollowTransition(const StateMachine& sm, const TransitionCheck& c, int* state,
+                           int* transitions, bool* ok) {
+  if (c.result == TransitionCheck::Result::kNext) {
+    *state = c.next_state;
+    if (++*transitions <= kMaxSkillTransitions) return true;
+    Fail("skill " + sm.name + ": more than " + std::to_string(kMaxSkillTransitions) +
+         " transitions (a recovery loop that never ends?)");
+    *ok = false;
+    return true;  // the loop ends on !ok
+  }
+  if (c.result != TransitionCheck::Result::kDone) {
+    Fail("skill " + sm.name + ": " + c.reason);
+    *ok = false;
+  }
+  return false;
 }
 
 // A skill over two arms (thesis 3.3: the screwing skill's chains a and b, the dual-arm lift):
@@ -469,27 +489,10 @@ bool Run::TwoArmSkill(const Instruction& in) {
         ok = false;
         break;
       }
-      MonitorInput mi;
-      mi.t = data_.time();
-      mi.F_y = mc.F_y().data();
-      mi.y = mc.y().data();
-      mi.f_norm = data_.ReadFt(sensor).F_S_S.head<3>().norm();
-      const TransitionCheck c = monitor.Check(sm, si, mi);
+      const TransitionCheck c = CheckState(sm, &monitor, si, mc.F_y().data(), mc.y().data(), sensor);
       if (c.result == TransitionCheck::Result::kStay) continue;
       EndStep(c.reason, c.signal);
-      if (c.result == TransitionCheck::Result::kNext) {
-        si = c.next_state;
-        if (++transitions > kMaxSkillTransitions) {
-          Fail("skill " + sm.name + ": more than " + std::to_string(kMaxSkillTransitions) +
-               " transitions (a recovery loop that never ends?)");
-          ok = false;
-        }
-        break;
-      }
-      if (c.result != TransitionCheck::Result::kDone) {
-        Fail("skill " + sm.name + ": " + c.reason);
-        ok = false;
-      }
+      if (FollowTransition(sm, c, &si, &transitions, &ok)) break;
       active_multi_ = nullptr;
       for (int a : arms) data_.SetArmMode(a, ArmMode::kNative);
       return ok;
