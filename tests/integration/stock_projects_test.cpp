@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -42,6 +43,16 @@ RunResult RunSnapfit(const std::string& name, uint64_t seed, SearchLearning* lea
   o.seed = seed;
   o.learning = learning;
   return RunProject(l.project, l.cell, o);
+}
+
+// Changes every skill of a loaded project (a variant of a stock project without files).
+void ChangeSkills(Project* p, const std::function<void(StateMachine&)>& change) {
+  for (Instruction& in : p->program)
+    if (in.kind == Instruction::Kind::kSkill) {
+      auto sm = std::make_shared<StateMachine>(*in.skill);
+      change(*sm);
+      in.skill = sm;
+    }
 }
 
 // Duration of the skill's states, from the first to the last skill step.
@@ -140,11 +151,6 @@ TEST(SnapfitLearningTest, LearnedBoxLocationCutsTheIrb140SearchTime) {
   EXPECT_LT(learned.peak_contact_force, first.peak_contact_force + 5.0);
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 TEST(GraspEstimationTest, ThirtyMillimetreGuessesConvergeWhileTurningAboutTheContact) {
   // Thesis 4.4, Fig. 4.4: three wrong guesses of the tool (errors up to 30 mm) converge in
@@ -185,23 +191,13 @@ TEST(GraspEstimationTest, ThirtyMillimetreGuessesConvergeWhileTurningAboutTheCon
   }
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 TEST(SnapfitAccelerationLevelTest, TheSameSkillRunsOnTheAccelerationLevel) {
   // Thesis 3.2: the level is chosen per skill. The YuMi snapfit, untuned for it, run with
   // (3.15)-(3.19): the states go through and the joint references come from integrated
   // accelerations (the commanded output accelerations are non-zero).
   Project p = LoadProject(kProjects + "snapfit-yumi");
-  for (Instruction& in : p.program)
-    if (in.kind == Instruction::Kind::kSkill) {
-      auto sm = std::make_shared<StateMachine>(*in.skill);
-      sm->level = ControlLevel::kAcceleration;
-      in.skill = sm;
-    }
+  ChangeSkills(&p, [](StateMachine& sm) { sm.level = ControlLevel::kAcceleration; });
   RunOptions o;
   o.seed = 1;
   const RunResult r = RunProject(p, SimCell::Create(p.station), o);
@@ -216,11 +212,6 @@ TEST(SnapfitAccelerationLevelTest, TheSameSkillRunsOnTheAccelerationLevel) {
   EXPECT_GT(max_acc, 0.01);  // [m/s^2]: accelerations, not only the old velocity commands
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 TEST(DualArmLiftTest, TwoChainsMoveTheBoxRigidlyWithBothArms) {
   // Chain a carries the left gripper, chain b holds the right one relative to it: the box
@@ -266,11 +257,6 @@ TEST(DualArmLiftTest, TwoChainsMoveTheBoxRigidlyWithBothArms) {
   EXPECT_NEAR(X1.translation().z(), X0.translation().z(), 0.002);  // back on the plate
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 TEST(ShieldcanTest, TrialsSucceedMostlyAndFailTheThesisWays) {
   // Thesis 3.4: 30 runs, 83 % success, failures "the corner of the socket was not correctly
@@ -306,11 +292,6 @@ TEST(ShieldcanTest, TrialsSucceedMostlyAndFailTheThesisWays) {
   EXPECT_GE(ok, 8);
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 std::string LoadError(const std::string& from, const std::string& to) {
   namespace fs = std::filesystem;
@@ -347,11 +328,6 @@ TEST(ParallelProgramTest, BadSequencesNameFileLineAndField) {
       << e;
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 TEST(PegInHoleTest, TiltedApproachTurnsBackToUprightTowardTheTargetQuaternion) {
   const Project p = LoadProject(kProjects + "peg-in-hole-yumi");
@@ -379,11 +355,6 @@ TEST(PegInHoleTest, TiltedApproachTurnsBackToUprightTowardTheTargetQuaternion) {
   EXPECT_LT(r.criteria.at(0).position_error, 5e-4);  // at the bottom of the hole
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 // Mean force along y in f1 (the belt's direction) over the last second of the press: the
 // drag of the fingers sliding on the box top, if they slide.
@@ -411,12 +382,9 @@ TEST(ConveyorTest, KnownCoordinatesLetThePressFollowTheBelt) {
   o.seed = 1;
   const RunResult with = RunProject(p, cell, o);
   ASSERT_TRUE(with.success) << with.outcome;
-  for (Instruction& in : p.program)
-    if (in.kind == Instruction::Kind::kSkill) {
-      auto sm = std::make_shared<StateMachine>(*in.skill);
-      for (SkillState& st : sm->states) st.v_W_F1.setZero();
-      in.skill = sm;
-    }
+  ChangeSkills(&p, [](StateMachine& sm) {
+    for (SkillState& st : sm.states) st.v_W_F1.setZero();
+  });
   const RunResult without = RunProject(p, cell, o);
   const double drag_with = std::abs(MeanDragWhilePressing(with));
   const double drag_without = std::abs(MeanDragWhilePressing(without));
@@ -425,11 +393,6 @@ TEST(ConveyorTest, KnownCoordinatesLetThePressFollowTheBelt) {
   EXPECT_LT(drag_with, 0.3 * drag_without) << drag_with << " vs " << drag_without;
 }
 
-}  // namespace
-}  // namespace fc
-
-namespace fc {
-namespace {
 
 TEST(EstopRedButtonTest, BothArmsBuildTheRedButtonAssemblyAndStoreIt) {
   // The red-button half of thesis 3.3's sequence (Table 3.1 rows: pick yellow case and red
