@@ -8,13 +8,6 @@
 namespace fc {
 namespace {
 
-Matrix6 BlockRotation(const Matrix3& R) {
-  Matrix6 T = Matrix6::Zero();
-  T.topLeftCorner<3, 3>() = R;
-  T.bottomRightCorner<3, 3>() = R;
-  return T;
-}
-
 constexpr double kPinvDamping = 1e-6;   // regularisation of A W^-1 A^T near singularities
 constexpr int kMaxNewton = 5;
 
@@ -80,6 +73,13 @@ Matrix6 TwistShift(const Vector3& r) {
   Matrix6 P = Matrix6::Identity();
   P.topRightCorner<3, 3>() = -Skew(r);  // v + w x r = v - r x w
   return P;
+}
+
+Matrix6 BlockRotation(const Matrix3& R) {
+  Matrix6 T = Matrix6::Zero();
+  T.topLeftCorner<3, 3>() = R;
+  T.bottomRightCorner<3, 3>() = R;
+  return T;
 }
 
 ItascController::ItascController(const RobotModel* robot, const ArmChain* chain,

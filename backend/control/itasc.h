@@ -95,6 +95,8 @@ int SolveFeatureCoordinates(const Isometry3& X_F1F2, Vector6* chi, double* closu
 // [v; w] -> the velocity of the point at r (from the frame's origin) on the moving body with
 // its angular velocity: [v + w x r; w] = P(r) [v; w]. P(a) P(b) = P(a + b).
 Matrix6 TwistShift(const Vector3& r);
+// diag(R, R): rotates a twist or a wrench [v; w] (or a 6-row Jacobian) into another frame.
+Matrix6 BlockRotation(const Matrix3& R);
 
 class ItascController {
  public:

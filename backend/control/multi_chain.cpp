@@ -9,13 +9,6 @@
 namespace fc {
 namespace {
 
-Matrix6 BlockRotation(const Matrix3& R) {
-  Matrix6 T = Matrix6::Zero();
-  T.topLeftCorner<3, 3>() = R;
-  T.bottomRightCorner<3, 3>() = R;
-  return T;
-}
-
 using SquareMatrix = WeightedDampedSolver::SquareMatrix;
 using SquareVector =
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, WeightedDampedSolver::kMaxSquare, 1>;

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -304,6 +305,38 @@ QRectF PlaceLegend(const QImage& occupancy, const QRectF& plot, QSizeF size, dou
     }
   }
   return best;
+}
+
+// A legend in the free corner of `area`: a framed box with one row per label, a sample drawn
+// by draw_sample(row, left, centre_y, sample_width) and the (elided) label beside it. Rows
+// that do not fit the area's height are left out.
+void DrawLegend(QPainter* p, const QImage& occupancy, const QRectF& area,
+                const std::vector<std::string>& labels, const QFontMetricsF& fm,
+                const QFont& font, int background_alpha,
+                const std::function<void(int, double, double, double)>& draw_sample) {
+  if (labels.empty()) return;
+  const double sample_w = 2.2 * fm.height();
+  const double row_h = fm.height() + 2.0;
+  const double max_text = 0.45 * area.width();
+  double text_w = 0.0;
+  for (const std::string& l : labels)
+    text_w = std::max(text_w, std::min(max_text, fm.horizontalAdvance(Q(l))));
+  const int rows = std::max(1, std::min(static_cast<int>(labels.size()),
+                                        static_cast<int>((area.height() - 16.0) / row_h)));
+  const QSizeF size(10.0 + sample_w + 6.0 + text_w + 10.0, 8.0 + rows * row_h);
+  const QRectF box = PlaceLegend(occupancy, area, size, 6.0, 0.5 * row_h);
+  p->setPen(QPen(QColor(0x9a, 0x9a, 0x9a), 1.0));
+  p->setBrush(QColor(255, 255, 255, background_alpha));
+  p->drawRect(QRectF(QPointF(Snap(box.left()), Snap(box.top())),
+                     QPointF(Snap(box.right()), Snap(box.bottom()))));
+  p->setBrush(Qt::NoBrush);
+  for (int k = 0; k < rows; ++k) {
+    const double cy = box.top() + 4.0 + (k + 0.5) * row_h;
+    draw_sample(k, box.left() + 10.0, cy, sample_w);
+    const QString text = fm.elidedText(Q(labels[k]), Qt::ElideRight, text_w);
+    DrawText(p, QRectF(box.left() + 10.0 + sample_w + 6.0, cy - 0.5 * row_h, text_w + 2.0, row_h),
+             Qt::AlignLeft | Qt::AlignVCenter, text, font, kText);
+  }
 }
 
 QImage Render(const PlotSpec& spec_in) {
@@ -627,44 +660,27 @@ QImage Render(const PlotSpec& spec_in) {
 
     // legend
     std::vector<const PlotSeries*> entries;
+    std::vector<std::string> labels;
     for (const PlotSeries& s : panel.series)
-      if (!s.label.empty()) entries.push_back(&s);
-    if (!entries.empty()) {
-      const double sample_w = 2.2 * fm_small.height();
-      const double row_h = fm_small.height() + 2.0;
-      const double max_text = 0.45 * r.width();
-      double text_w = 0.0;
-      for (const PlotSeries* s : entries)
-        text_w = std::max(text_w, std::min(max_text, fm_small.horizontalAdvance(Q(s->label))));
-      const int rows = std::max(1, std::min(static_cast<int>(entries.size()),
-                                            static_cast<int>((r.height() - 16.0) / row_h)));
-      const QSizeF size(10.0 + sample_w + 6.0 + text_w + 10.0, 8.0 + rows * row_h);
-      const QRectF box = PlaceLegend(occ, r, size, 6.0, 0.5 * row_h);
-      p.setPen(QPen(QColor(0x9a, 0x9a, 0x9a), 1.0));
-      p.setBrush(QColor(255, 255, 255, 230));
-      p.drawRect(QRectF(QPointF(Snap(box.left()), Snap(box.top())),
-                        QPointF(Snap(box.right()), Snap(box.bottom()))));
-      p.setBrush(Qt::NoBrush);
-      for (int k = 0; k < rows; ++k) {
-        const PlotSeries& s = *entries[k];
-        const double cy = box.top() + 4.0 + (k + 0.5) * row_h;
-        if (s.markers) {
-          p.setPen(QPen(Rgb(s.rgb).darker(130), 1.0));
-          p.setBrush(Rgb(s.rgb));
-          p.drawEllipse(QPointF(box.left() + 10.0 + 0.5 * sample_w, cy), 2.0 + line_w, 2.0 + line_w);
-          p.setBrush(Qt::NoBrush);
-        } else {
-          QPen pen(Rgb(s.rgb), 1.4 * line_w);
-          pen.setCapStyle(Qt::FlatCap);
-          p.setPen(pen);
-          p.drawLine(QPointF(box.left() + 10.0, cy), QPointF(box.left() + 10.0 + sample_w, cy));
-        }
-        const QString text = fm_small.elidedText(Q(s.label), Qt::ElideRight, text_w);
-        DrawText(&p,
-                 QRectF(box.left() + 10.0 + sample_w + 6.0, cy - 0.5 * row_h, text_w + 2.0, row_h),
-                 Qt::AlignLeft | Qt::AlignVCenter, text, fonts.small, kText);
+      if (!s.label.empty()) {
+        entries.push_back(&s);
+        labels.push_back(s.label);
       }
-    }
+    DrawLegend(&p, occ, r, labels, fm_small, fonts.small, 230,
+               [&](int k, double x0, double cy, double sample_w) {
+                 const PlotSeries& s = *entries[k];
+                 if (s.markers) {
+                   p.setPen(QPen(Rgb(s.rgb).darker(130), 1.0));
+                   p.setBrush(Rgb(s.rgb));
+                   p.drawEllipse(QPointF(x0 + 0.5 * sample_w, cy), 2.0 + line_w, 2.0 + line_w);
+                   p.setBrush(Qt::NoBrush);
+                 } else {
+                   QPen pen(Rgb(s.rgb), 1.4 * line_w);
+                   pen.setCapStyle(Qt::FlatCap);
+                   p.setPen(pen);
+                   p.drawLine(QPointF(x0, cy), QPointF(x0 + sample_w, cy));
+                 }
+               });
   }
 
   // time axis under the last panel
@@ -992,45 +1008,26 @@ QImage RenderStates(const StatePlotSpec& spec_in, StatePlotLayout* layout) {
 
   // legend: an arm's bar colour or a run's line
   std::vector<const StateTrace*> entries;
+  std::vector<std::string> labels;
   for (const StateTrace& tr : spec.traces)
-    if (!tr.label.empty()) entries.push_back(&tr);
-  if (!entries.empty()) {
-    const double sample_w = 2.2 * fm_small.height();
-    const double legend_row = fm_small.height() + 2.0;
-    const double max_text = 0.45 * plot.width();
-    double text_w = 0.0;
-    for (const StateTrace* tr : entries)
-      text_w = std::max(text_w, std::min(max_text, fm_small.horizontalAdvance(Q(tr->label))));
-    const int rows = std::max(1, std::min(static_cast<int>(entries.size()),
-                                          static_cast<int>((plot.height() - 16.0) / legend_row)));
-    const QSizeF size(10.0 + sample_w + 6.0 + text_w + 10.0, 8.0 + rows * legend_row);
-    const QRectF box = PlaceLegend(occ, plot, size, 6.0, 0.5 * legend_row);
-    p.setPen(QPen(QColor(0x9a, 0x9a, 0x9a), 1.0));
-    p.setBrush(QColor(255, 255, 255, 235));
-    p.drawRect(QRectF(QPointF(Snap(box.left()), Snap(box.top())),
-                      QPointF(Snap(box.right()), Snap(box.bottom()))));
-    p.setBrush(Qt::NoBrush);
-    for (int k = 0; k < rows; ++k) {
-      const StateTrace& tr = *entries[k];
-      const double cy = box.top() + 4.0 + (k + 0.5) * legend_row;
-      if (bars) {
-        const double h = std::round(0.6 * fm_small.height());
-        p.fillRect(QRectF(std::round(box.left() + 10.0), std::round(cy - 0.5 * h),
-                          std::round(sample_w), h),
-                   Rgb(tr.rgb));
-      } else {
-        QPen pen(Rgb(tr.rgb), line_w * std::max(1.0, 1.9 - 0.45 * k));
-        pen.setCapStyle(Qt::FlatCap);
-        p.setPen(pen);
-        p.drawLine(QPointF(box.left() + 10.0, cy), QPointF(box.left() + 10.0 + sample_w, cy));
-      }
-      const QString text = fm_small.elidedText(Q(tr.label), Qt::ElideRight, text_w);
-      DrawText(&p,
-               QRectF(box.left() + 10.0 + sample_w + 6.0, cy - 0.5 * legend_row, text_w + 2.0,
-                      legend_row),
-               Qt::AlignLeft | Qt::AlignVCenter, text, fonts.small, kText);
+    if (!tr.label.empty()) {
+      entries.push_back(&tr);
+      labels.push_back(tr.label);
     }
-  }
+  DrawLegend(&p, occ, plot, labels, fm_small, fonts.small, 235,
+             [&](int k, double x0, double cy, double sample_w) {
+               const StateTrace& tr = *entries[k];
+               if (bars) {
+                 const double h = std::round(0.6 * fm_small.height());
+                 p.fillRect(QRectF(std::round(x0), std::round(cy - 0.5 * h), std::round(sample_w), h),
+                            Rgb(tr.rgb));
+               } else {
+                 QPen pen(Rgb(tr.rgb), line_w * std::max(1.0, 1.9 - 0.45 * k));
+                 pen.setCapStyle(Qt::FlatCap);
+                 p.setPen(pen);
+                 p.drawLine(QPointF(x0, cy), QPointF(x0 + sample_w, cy));
+               }
+             });
   p.end();
 
   layout->width = W;

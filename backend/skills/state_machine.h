@@ -109,7 +109,6 @@ struct SkillState {
   std::vector<ForceConstraintState> force_constraints;
   void Summarize();
 };
-using GuardedMotionState = SkillState;
 
 struct StateMachine {
   std::string name;
@@ -175,7 +174,6 @@ class StateMonitor {
   TransitionCheck Check(const StateMachine& sm, int state, double t, const double* F_y,
                         double f_norm);
   int counter(const std::string& name) const;
-  double time_in_state(double t) const { return t - t_enter_; }
 
  private:
   // signal, leaf: the value and the scalar condition that decided (for the reason).

@@ -44,17 +44,29 @@ BENCHMARK(BM_SnapfitIrb140Run)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 void BM_DualArmLiftRun(benchmark::State& state) { RunProjectBench(state, "dual-arm-lift-yumi"); }
 BENCHMARK(BM_DualArmLiftRun)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-void BM_ItascTick(benchmark::State& state) {
-  const fc::RobotModel robot =
+// YuMi's left arm at home with the box-in-fixture chain (f1 at the fixture corner, f2 the
+// gripper TCP), for the tick benchmarks.
+struct YumiLeft {
+  fc::RobotModel robot =
       fc::LoadRobotModel(std::string(FC_SOURCE_DIR) + "/resources/robots/yumi/yumi.urdf");
-  const fc::ArmModel& arm = robot.Arm("left");
-  const fc::ArmChain chain = fc::MakeArmChain(robot, arm);
-  fc::ItascController ctrl(&robot, &chain, fc::Isometry3::Identity());
-  fc::KinematicChain kc;
-  kc.X_WO1.translation() = fc::Vector3(0.42, 0.01, 0.038);
-  kc.X_EF2.translation() = fc::Vector3(0, 0, 0.1132);
-  ctrl.SetChain(kc);
-  fc::ArmVector q = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), arm.home.size());
+  fc::ArmChain chain = fc::MakeArmChain(robot, robot.Arm("left"));
+  fc::ArmVector Home() const {
+    const std::vector<double>& h = robot.Arm("left").home;
+    return Eigen::Map<const Eigen::VectorXd>(h.data(), h.size());
+  }
+  static fc::KinematicChain BoxChain() {
+    fc::KinematicChain kc;
+    kc.X_WO1.translation() = fc::Vector3(0.42, 0.01, 0.038);
+    kc.X_EF2.translation() = fc::Vector3(0, 0, 0.1132);
+    return kc;
+  }
+};
+
+void BM_ItascTick(benchmark::State& state) {
+  const YumiLeft arm;
+  fc::ItascController ctrl(&arm.robot, &arm.chain, fc::Isometry3::Identity());
+  ctrl.SetChain(YumiLeft::BoxChain());
+  fc::ArmVector q = arm.Home();
   ctrl.Reset(q, q);
   fc::ConstraintSpec6 v;
   v.type = fc::ConstraintType::kVelocity;
@@ -75,22 +87,14 @@ void BM_ItascTick(benchmark::State& state) {
 }
 BENCHMARK(BM_ItascTick)->Unit(benchmark::kMicrosecond);
 
-}  // namespace
-
-namespace {
 
 // One acceleration-level iTaSC tick for YuMi's 7-DOF left arm: position (reference generator
 // and LQ), velocity and force constraints, known object motion (chi_k) and an uncertainty
 // estimate (chi_u) fed back, finite-difference A', Tustin integration.
 void BM_ItascTickAcceleration(benchmark::State& state) {
-  const fc::RobotModel robot =
-      fc::LoadRobotModel(std::string(FC_SOURCE_DIR) + "/resources/robots/yumi/yumi.urdf");
-  const fc::ArmModel& arm = robot.Arm("left");
-  const fc::ArmChain chain = fc::MakeArmChain(robot, arm);
-  fc::ItascController ctrl(&robot, &chain, fc::Isometry3::Identity());
-  fc::KinematicChain kc;
-  kc.X_WO1.translation() = fc::Vector3(0.42, 0.01, 0.038);
-  kc.X_EF2.translation() = fc::Vector3(0, 0, 0.1132);
+  const YumiLeft arm;
+  fc::ItascController ctrl(&arm.robot, &arm.chain, fc::Isometry3::Identity());
+  fc::KinematicChain kc = YumiLeft::BoxChain();
   kc.V_WO1_W[0] = 0.05;
   ctrl.SetChain(kc);
   ctrl.SetLevel(fc::ControlLevel::kAcceleration);
@@ -98,7 +102,7 @@ void BM_ItascTickAcceleration(benchmark::State& state) {
   u.chi_u[7] = 0.002;
   u.chi_u_dot[7] = 0.001;
   ctrl.SetUncertainty(u);
-  fc::ArmVector q = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), arm.home.size());
+  fc::ArmVector q = arm.Home();
   ctrl.Reset(q, q);
   fc::ConstraintSpec6 p;
   p.type = fc::ConstraintType::kPosition;

@@ -40,12 +40,7 @@ TEST(ItascAllocationTest, TickDoesNotAllocate) {
   const ArmVector qd = ArmVector::Zero(q.size());
 
   // The wrapper itself must see allocations, or the test could not fail.
-  g_allocations = 0;
-  g_counting = true;
-  void* probe = std::malloc(64);
-  g_counting = false;
-  std::free(probe);
-  ASSERT_EQ(g_allocations.load(), 1);
+  ASSERT_TRUE(fc::test::WrapperSeesAllocations());
 
   g_allocations = 0;
   g_counting = true;

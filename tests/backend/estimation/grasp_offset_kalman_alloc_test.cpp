@@ -21,12 +21,7 @@ TEST(EstimationAllocationTest, KalmanSampleAndSearchScheduleDoNotAllocate) {
   const SearchSchedule schedule = learning.Schedule("skill/search", 0.01);
 
   // The wrapper itself must see allocations, or the test could not fail.
-  g_allocations = 0;
-  g_counting = true;
-  void* probe = std::malloc(64);
-  g_counting = false;
-  std::free(probe);
-  ASSERT_EQ(g_allocations.load(), 1);
+  ASSERT_TRUE(fc::test::WrapperSeesAllocations());
 
   g_allocations = 0;
   g_counting = true;
