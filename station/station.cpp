@@ -19,25 +19,28 @@ ShapeSpec ParseShape(const Element& e) {
   ShapeSpec s;
   const std::string kind = e.Name();
   if (kind == "box") {
-    e.AllowAttributes({"size", "xyz", "rpy_deg", "rgba"});
+    e.AllowAttributes({"size", "xyz", "rpy_deg", "rgba", "collide"});
     s.kind = ShapeSpec::Kind::kBox;
     s.size = xmlio::ParseVector3(e.String("size").c_str(), e.file(), e.line(), e.path() + "/@size");
   } else if (kind == "cylinder") {
-    e.AllowAttributes({"radius", "length", "xyz", "rpy_deg", "rgba"});
+    e.AllowAttributes({"radius", "length", "xyz", "rpy_deg", "rgba", "collide"});
     s.kind = ShapeSpec::Kind::kCylinder;
     s.size = {e.Number("radius"), e.Number("length"), 0.0};
   } else if (kind == "capsule") {
-    e.AllowAttributes({"radius", "length", "xyz", "rpy_deg", "rgba"});
+    e.AllowAttributes({"radius", "length", "xyz", "rpy_deg", "rgba", "collide"});
     s.kind = ShapeSpec::Kind::kCapsule;
     s.size = {e.Number("radius"), e.Number("length"), 0.0};
   } else {
-    e.AllowAttributes({"radius", "xyz", "rpy_deg", "rgba"});
+    e.AllowAttributes({"radius", "xyz", "rpy_deg", "rgba", "collide"});
     s.kind = ShapeSpec::Kind::kSphere;
     s.size = {e.Number("radius"), 0.0, 0.0};
   }
   if ((s.size.array() < 0.0).any() || s.size.x() <= 0.0) e.Fail("size", "must be positive");
   s.X_BG = e.Pose();
   s.rgba = e.String("rgba", s.rgba);
+  const std::string collide = e.String("collide", "true");
+  if (collide != "true" && collide != "false") e.Fail("@collide", "must be true or false");
+  s.collide = collide == "true";
   return s;
 }
 
@@ -88,7 +91,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
   StationSpec spec;
   spec.source_file = file_label;
   root.AllowAttributes({"version"});
-  root.AllowChildren({"material", "robot", "sensor", "fixture", "part", "frame", "tool"});
+  root.AllowChildren({"material", "robot", "sensor", "fixture", "part", "frame", "tool", "thread"});
   const double version = root.Number("version");
   if (version != kStationFormatVersion)
     root.Fail("@version", "unsupported station format version " + xmlio::FormatNumber(version) +
@@ -132,12 +135,27 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     spec.robots.push_back(r);
   }
   for (const Element& e : root.Children("sensor")) {
-    e.AllowAttributes({"name", "type", "mount", "xyz", "rpy_deg", "force_noise", "torque_noise",
-                       "height"});
+    const std::string type = e.String("type", "ft");
+    if (type != "estimated")
+      e.AllowAttributes({"name", "type", "mount", "xyz", "rpy_deg", "force_noise", "torque_noise",
+                         "height"});
+    if (type == "estimated") {
+      e.AllowAttributes({"name", "type", "mount", "xyz", "rpy_deg", "cutoff_hz"});
+      ForceEstimatorSpec x;
+      x.name = e.String("name");
+      unique(e, x.name);
+      x.mount = e.String("mount");
+      x.X_MS = e.Pose();
+      x.cutoff_hz = e.Number("cutoff_hz", x.cutoff_hz);
+      if (!(x.cutoff_hz > 0)) e.Fail("@cutoff_hz", "must be > 0 Hz");
+      x.line = e.line();
+      spec.force_estimators.push_back(x);
+      continue;
+    }
     SensorSpec s;
     s.name = e.String("name");
     unique(e, s.name);
-    if (e.String("type", "ft") != "ft") e.Fail("@type", "only 'ft' sensors are supported");
+    if (type != "ft") e.Fail("@type", "'" + type + "': a sensor is 'ft' or 'estimated'");
     s.mount = e.String("mount", "world");
     s.X_MS = e.Pose();
     s.force_noise = e.Number("force_noise", 0.0);
@@ -190,7 +208,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     spec.fixtures.push_back(f);
   }
   for (const Element& e : root.Children("part")) {
-    e.AllowAttributes({"name", "mass", "material", "xyz", "rpy_deg"});
+    e.AllowAttributes({"name", "mass", "material", "xyz", "rpy_deg", "grip_torque"});
     e.AllowChildren({"box", "cylinder", "sphere", "capsule", "uncertainty"});
     PartSpec p;
     p.name = e.String("name");
@@ -201,8 +219,50 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     p.X_WP = e.Pose();
     p.shapes = ParseShapes(e);
     p.uncertainty = ParseUncertainty(e);
+    p.grip_torque = e.Number("grip_torque", 0.0);
+    if (p.grip_torque < 0) e.Fail("@grip_torque", "must be >= 0 Nm (0 = the grip never slips)");
     p.line = e.line();
     spec.parts.push_back(p);
+  }
+  for (const Element& e : root.Children("thread")) {
+    e.AllowAttributes({"name", "bolt", "nut", "xyz", "rpy_deg", "nut_xyz", "nut_rpy_deg", "pitch",
+                       "length", "pilot", "capture_radius", "face_radius", "stiffness", "radial_play", "radial_stiffness",
+                       "tilt_stiffness",
+                       "running_torque", "friction", "mean_radius"});
+    ThreadSpec t;
+    t.name = e.String("name");
+    unique(e, t.name);
+    t.bolt = e.String("bolt");
+    t.nut = e.String("nut");
+    if (t.bolt == t.nut) e.Fail("@nut", "the nut must be another part than the bolt");
+    t.X_PA = e.Pose();
+    t.X_NA = XyzRpy(e.Vec3("nut_xyz", Vector3::Zero()),
+                    e.Vec3("nut_rpy_deg", Vector3::Zero()) * (M_PI / 180.0));
+    auto positive = [&](const char* field, double v, const char* unit) {
+      const double x = e.Number(field, v);
+      if (!(x > 0)) e.Fail(std::string("@") + field, std::string("must be > 0 ") + unit);
+      return x;
+    };
+    t.pitch = positive("pitch", t.pitch, "m");
+    t.length = positive("length", t.length, "m");
+    t.pilot = e.Number("pilot", t.pilot);
+    if (t.pilot < 0) e.Fail("@pilot", "must be >= 0 m");
+    t.capture_radius = positive("capture_radius", t.capture_radius, "m");
+    t.face_radius = positive("face_radius", t.face_radius, "m");
+    if (t.face_radius <= t.capture_radius)
+      e.Fail("@face_radius", "must be larger than capture_radius");
+    t.stiffness = positive("stiffness", t.stiffness, "N/m");
+    t.radial_play = e.Number("radial_play", t.radial_play);
+    if (t.radial_play < 0) e.Fail("@radial_play", "must be >= 0 m");
+    t.radial_stiffness = positive("radial_stiffness", t.radial_stiffness, "N/m");
+    t.tilt_stiffness = positive("tilt_stiffness", t.tilt_stiffness, "Nm/rad");
+    t.running_torque = e.Number("running_torque", t.running_torque);
+    t.friction = e.Number("friction", t.friction);
+    t.mean_radius = positive("mean_radius", t.mean_radius, "m");
+    if (t.running_torque < 0) e.Fail("@running_torque", "must be >= 0 Nm");
+    if (t.friction < 0) e.Fail("@friction", "must be >= 0");
+    t.line = e.line();
+    spec.threads.push_back(t);
   }
   for (const Element& e : root.Children("frame")) {
     e.AllowAttributes({"name", "attached_to", "xyz", "rpy_deg"});
@@ -257,7 +317,9 @@ std::string WriteStationSpec(const StationSpec& spec) {
             << FormatNumber(g.size.y()) << "\"";
           break;
       }
-      s << " " << FormatPoseAttributes(g.X_BG) << " rgba=\"" << g.rgba << "\"/>\n";
+      s << " " << FormatPoseAttributes(g.X_BG) << " rgba=\"" << g.rgba << "\"";
+      if (!g.collide) s << " collide=\"false\"";
+      s << "/>\n";
     }
   };
   s << "<station version=\"" << spec.version << "\">\n";
@@ -281,6 +343,9 @@ std::string WriteStationSpec(const StationSpec& spec) {
       << FormatPoseAttributes(x.X_MS) << " force_noise=\"" << FormatNumber(x.force_noise)
       << "\" torque_noise=\"" << FormatNumber(x.torque_noise) << "\" height=\""
       << FormatNumber(x.height) << "\"/>\n";
+  for (const ForceEstimatorSpec& x : spec.force_estimators)
+    s << "  <sensor name=\"" << x.name << "\" type=\"estimated\" mount=\"" << x.mount << "\" "
+      << FormatPoseAttributes(x.X_MS) << " cutoff_hz=\"" << FormatNumber(x.cutoff_hz) << "\"/>\n";
   for (const FixtureSpec& f : spec.fixtures) {
     s << "  <fixture name=\"" << f.name << "\" mount=\"" << f.mount << "\" material=\""
       << f.material << "\" " << FormatPoseAttributes(f.X_MF);
@@ -303,7 +368,9 @@ std::string WriteStationSpec(const StationSpec& spec) {
   }
   for (const PartSpec& p : spec.parts) {
     s << "  <part name=\"" << p.name << "\" mass=\"" << FormatNumber(p.mass) << "\" material=\""
-      << p.material << "\" " << FormatPoseAttributes(p.X_WP) << ">\n";
+      << p.material << "\" " << FormatPoseAttributes(p.X_WP);
+    if (p.grip_torque > 0) s << " grip_torque=\"" << FormatNumber(p.grip_torque) << "\"";
+    s << ">\n";
     shapes(p.shapes);
     s << "    <uncertainty xyz=\"" << FormatVector(p.uncertainty.xyz) << "\" rpy_deg=\""
       << FormatVector(p.uncertainty.rpy * (180.0 / M_PI)) << "\"/>\n";
@@ -315,6 +382,19 @@ std::string WriteStationSpec(const StationSpec& spec) {
   for (const ToolSpec& t : spec.tools)
     s << "  <tool name=\"" << t.name << "\" robot=\"" << t.robot << "\" arm=\"" << t.arm
       << "\" " << FormatPoseAttributes(t.X_ET) << "/>\n";
+  for (const ThreadSpec& t : spec.threads) {
+    s << "  <thread name=\"" << t.name << "\" bolt=\"" << t.bolt << "\" nut=\"" << t.nut << "\" "
+      << FormatPoseAttributes(t.X_PA) << " " << FormatPoseAttributes(t.X_NA, "nut_")
+      << " pitch=\"" << FormatNumber(t.pitch) << "\" length=\"" << FormatNumber(t.length)
+      << "\" pilot=\"" << FormatNumber(t.pilot)
+      << "\" capture_radius=\"" << FormatNumber(t.capture_radius) << "\" face_radius=\""
+      << FormatNumber(t.face_radius) << "\" stiffness=\"" << FormatNumber(t.stiffness) << "\" radial_play=\""
+      << FormatNumber(t.radial_play) << "\" radial_stiffness=\""
+      << FormatNumber(t.radial_stiffness)
+      << "\" tilt_stiffness=\"" << FormatNumber(t.tilt_stiffness) << "\" running_torque=\""
+      << FormatNumber(t.running_torque) << "\" friction=\"" << FormatNumber(t.friction)
+      << "\" mean_radius=\"" << FormatNumber(t.mean_radius) << "\"/>\n";
+  }
   s << "</station>\n";
   return s.str();
 }
@@ -349,6 +429,9 @@ const FrameSpec* StationModel::FindFrame(const std::string& n) const { return Fi
 const PartSpec* StationModel::FindPart(const std::string& n) const { return FindByName(spec.parts, n); }
 const FixtureSpec* StationModel::FindFixture(const std::string& n) const { return FindByName(spec.fixtures, n); }
 const SensorSpec* StationModel::FindSensor(const std::string& n) const { return FindByName(spec.sensors, n); }
+const ForceEstimatorSpec* StationModel::FindForceEstimator(const std::string& n) const {
+  return FindByName(spec.force_estimators, n);
+}
 
 Eigen::VectorXd StationModel::InitialQ(int robot) const {
   const RobotModel& m = robots[robot];
@@ -483,8 +566,20 @@ StationModel CompileStation(StationSpec spec) {
       throw InputError(file, f.line, "fixture[" + f.name + "]/@mount",
                        "unknown mount '" + f.mount + "' (world or a table sensor)");
   }
+  for (const ForceEstimatorSpec& x : model.spec.force_estimators) {
+    int r = -1, a = -1;
+    if (!model.FindArm(x.mount, &r, &a))
+      throw InputError(file, x.line, "sensor[" + x.name + "]/@mount",
+                       "unknown mount '" + x.mount + "' (an estimated sensor is on <robot>/<arm>)");
+  }
   for (const PartSpec& p : model.spec.parts)
     need_material(p.material, p.line, "part[" + p.name + "]/@material");
+  for (const ThreadSpec& t : model.spec.threads) {
+    if (!model.FindPart(t.bolt))
+      throw InputError(file, t.line, "thread[" + t.name + "]/@bolt", "no part named '" + t.bolt + "'");
+    if (!model.FindPart(t.nut))
+      throw InputError(file, t.line, "thread[" + t.name + "]/@nut", "no part named '" + t.nut + "'");
+  }
   for (const ToolSpec& t : model.spec.tools) {
     const int r = model.FindRobot(t.robot);
     if (r < 0)

@@ -37,6 +37,7 @@ struct ShapeSpec {
                                    // the straight part, along z); sphere: r
   Isometry3 X_BG = Isometry3::Identity();
   std::string rgba = "0.6 0.6 0.6 1";
+  bool collide = true;             // false: seen, not touched (e.g. a thread a <thread> models)
 };
 
 struct RobotPlacementSpec {
@@ -105,6 +106,48 @@ struct PartSpec {
   std::vector<ShapeSpec> shapes;
   Isometry3 X_WP = Isometry3::Identity();   // nominal initial pose
   PoseUncertaintySpec uncertainty;
+  // The largest torque about the fingers' axis a grasp of this part holds before it slips
+  // and the grip is lost [Nm]; 0 = never (the fingers' friction torque: about mu F a per pad)
+  double grip_torque = 0.0;
+  int line = 0;
+};
+
+// A screw thread between two parts (a bolt and its nut), which MuJoCo's contacts cannot
+// model. The bolt's thread frame A has its origin where the thread starts and z pointing
+// along the thread towards the seat; the nut's frame N coincides with A when the nut's entry
+// sits on the bolt's end. A nut pressed onto the end within `capture_radius` of the axis
+// slides over the unthreaded pilot (held coaxial) and catches the thread `pilot` deeper;
+// beyond capture_radius, within `face_radius`, it rests on the bolt's end face (a miss, the
+// nut stays `pilot` higher). Caught, it is held coaxial by the flanks and advances pitch per
+// turn of a right-hand thread (positive about A's z); the running torque and the friction
+// of the clamping load resist the turn.
+struct ThreadSpec {
+  std::string name;
+  std::string bolt, nut;                    // part names
+  Isometry3 X_PA = Isometry3::Identity();   // thread frame on the bolt part
+  Isometry3 X_NA = Isometry3::Identity();   // the nut's matching frame on the nut part
+  double pitch = 0.0015;                    // [m per turn]
+  double length = 0.01;                     // [m] threaded length
+  double pilot = 0.002;                     // [m] unthreaded lead-in before the thread
+  double capture_radius = 0.0015;           // [m]
+  double face_radius = 0.008;               // [m]
+  double stiffness = 1e5;                   // flank stiffness along the axis [N/m]
+  double radial_play = 0.0003;              // the nut moves freely this far off the axis [m]
+  double radial_stiffness = 3e4;            // beyond the play, the flanks hold it [N/m]
+  double tilt_stiffness = 0.2;              // [Nm/rad]
+  double running_torque = 0.004;            // [Nm]
+  double friction = 0.2;                    // flank friction coefficient [-]
+  double mean_radius = 0.004;               // [m], lever of the flank friction
+  int line = 0;
+};
+
+// A force estimated from an arm's motor torques where it has no F/T sensor (thesis 8.3,
+// YuMi): used by skills like a wrist sensor at frame X_MS on the flange of arm `mount`.
+struct ForceEstimatorSpec {
+  std::string name;
+  std::string mount;                        // "<robot>/<arm>"
+  Isometry3 X_MS = Isometry3::Identity();   // where the wrench is expressed, on the flange
+  double cutoff_hz = 10.0;                  // low-pass of the estimate
   int line = 0;
 };
 
@@ -136,6 +179,8 @@ struct StationSpec {
   std::vector<PartSpec> parts;
   std::vector<FrameSpec> frames;
   std::vector<ToolSpec> tools;
+  std::vector<ThreadSpec> threads;
+  std::vector<ForceEstimatorSpec> force_estimators;   // <sensor type="estimated">
 };
 
 // Parses station.xml. Unknown elements or attributes, missing fields, bad numbers,
@@ -158,6 +203,7 @@ struct StationModel {
   const PartSpec* FindPart(const std::string& name) const;
   const FixtureSpec* FindFixture(const std::string& name) const;
   const SensorSpec* FindSensor(const std::string& name) const;
+  const ForceEstimatorSpec* FindForceEstimator(const std::string& name) const;
 
   // The robot and arm indices of "<robot>/<arm>"; false when there is no such arm.
   bool FindArm(const std::string& robot_arm, int* robot, int* arm) const;

@@ -174,13 +174,15 @@ std::string FormatVector(const Vector3& v) {
   return FormatNumber(v.x()) + " " + FormatNumber(v.y()) + " " + FormatNumber(v.z());
 }
 
-std::string FormatPoseAttributes(const Isometry3& X) {
+std::string FormatPoseAttributes(const Isometry3& X) { return FormatPoseAttributes(X, ""); }
+
+std::string FormatPoseAttributes(const Isometry3& X, const std::string& prefix) {
   const Matrix3 R = X.linear();
   // URDF rpy from R = Rz(y) Ry(p) Rx(r).
   const double pitch = std::asin(-std::clamp(R(2, 0), -1.0, 1.0));
   const double roll = std::atan2(R(2, 1), R(2, 2));
   const double yaw = std::atan2(R(1, 0), R(0, 0));
-  return "xyz=\"" + FormatVector(X.translation()) + "\" rpy_deg=\"" +
+  return prefix + "xyz=\"" + FormatVector(X.translation()) + "\" " + prefix + "rpy_deg=\"" +
          FormatVector(Vector3(roll, pitch, yaw) * (180.0 / M_PI)) + "\"";
 }
 

@@ -66,5 +66,7 @@ std::string ReadFile(const std::string& path);  // throws InputError naming the 
 std::string FormatNumber(double v);
 std::string FormatVector(const Vector3& v);
 std::string FormatPoseAttributes(const Isometry3& X);  // xyz="..." rpy_deg="..."
+// The same with a prefix: <prefix>xyz="..." <prefix>rpy_deg="...".
+std::string FormatPoseAttributes(const Isometry3& X, const std::string& prefix);
 
 }  // namespace fc::xmlio

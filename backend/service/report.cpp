@@ -195,6 +195,16 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   json final_parts = json::object();
   for (const auto& [name, X] : run.final_part_poses) final_parts[name] = PoseJson(X);
   j["final_part_poses"] = final_parts;
+  if (!run.final_threads.empty()) {
+    nlohmann::json threads = nlohmann::json::object();
+    for (const auto& [name, t] : run.final_threads)
+      threads[name] = {{"engaged", t.engaged},
+                       {"depth_m", t.depth},
+                       {"turns", t.turns},
+                       {"clamp_force_N", t.clamp_force},
+                       {"grip_slips", t.grip_slips}};
+    j["final_threads"] = threads;
+  }
   j["files"] = {"report.json", "signals.csv", "forces.png", "states.png", "report.html"};
   WriteText(files.json, j.dump(2) + "\n");
   WriteText(files.csv, SignalsCsv(run));

@@ -54,7 +54,14 @@ std::string ShapeGeom(const ShapeSpec& s, const std::string& name, const std::st
       g << "type=\"capsule\" size=\"" << Num(s.size.x()) << " " << Num(s.size.y() / 2) << "\" ";
       break;
   }
-  g << PoseAttr(s.X_BG) << " rgba=\"" << s.rgba << "\" " << extra << "/>\n";
+  // A shape that is seen but not touched keeps its mass and drops its collision bits.
+  std::string attrs = extra;
+  if (!s.collide) {
+    const size_t at = attrs.find(kEnvCollision);
+    if (at != std::string::npos)
+      attrs.replace(at, std::string(kEnvCollision).size(), "contype=\"0\" conaffinity=\"0\"");
+  }
+  g << PoseAttr(s.X_BG) << " rgba=\"" << s.rgba << "\" " << attrs << "/>\n";
   return g.str();
 }
 

@@ -178,6 +178,15 @@ std::shared_ptr<const SimCell> SimCell::Create(const StationModel& station,
     }
     cell->robot_qpos_adr_.push_back(std::move(adr));
   }
+  for (const ThreadSpec& t : station.spec.threads) {
+    CellThread c;
+    c.spec = t;
+    c.bolt_body = cell->FindPartBody(t.bolt);
+    c.nut_body = cell->FindPartBody(t.nut);
+    FC_DEMAND(c.bolt_body >= 0 && c.nut_body >= 0);  // CompileStation checked the names
+    c.grip_torque = station.FindPart(t.nut)->grip_torque;
+    cell->threads_.push_back(c);
+  }
   for (const SensorSpec& s : station.spec.sensors) {
     const int f = mj_name2id(m, mjOBJ_SENSOR, ("ft/" + s.name + "/force").c_str());
     const int t = mj_name2id(m, mjOBJ_SENSOR, ("ft/" + s.name + "/torque").c_str());
@@ -222,6 +231,7 @@ SimCellData::SimCellData(std::shared_ptr<const SimCell> cell, uint64_t seed)
     FC_DEMAND(j >= 0);
     conveyors_.emplace_back(j, f.conveyor_velocity);
   }
+  threads_.resize(cell_->threads_.size());
   arms_.resize(cell_->arms_.size());
   for (size_t i = 0; i < arms_.size(); ++i) {
     const CellArm& a = cell_->arms_[i];
@@ -476,9 +486,12 @@ void SimCellData::Grip(int arm, const std::string& part) {
   const CellArm& a = cell_->arms_[arm];
   if (!a.has_gripper) throw InputError("", 0, "Grip", a.name + " has no gripper");
   ArmState& s = arms_[arm];
-  const int body = cell_->FindPartBody(part);
-  if (body < 0) throw InputError("", 0, "Grip", "no part named '" + part + "'");
-  s.grip_part = body;
+  const int body = part.empty() ? -1 : cell_->FindPartBody(part);
+  if (body < 0 && !part.empty()) throw InputError("", 0, "Grip", "no part named '" + part + "'");
+  if (s.weld_eq >= 0) m_->eq_active[s.weld_eq] = 0;
+  s.held_part = -1;
+  s.weld_eq = -1;
+  s.grip_part = body;  // -1: close the fingers on nothing (to push with them)
   s.finger_target = 0.0;
   s.gripping = true;
   s.settle_timer = 0.0;
@@ -607,7 +620,178 @@ void SimCellData::PhysicsSubstep(int substep) {
     m_->opt.disableflags &= ~mjDSBL_SENSOR;
   else
     m_->opt.disableflags |= mjDSBL_SENSOR;
-  mj_step(m, d);
+  if (threads_.empty()) {
+    mj_step(m, d);
+  } else {
+    // Threads are stiff penalty forces: they need this step's positions, not the last's.
+    mj_step1(m, d);
+    ThreadForces();
+    mj_step2(m, d);
+  }
+}
+
+namespace {
+
+// Velocity [w; v] of the point p (world) rigidly attached to `body`, in world axes.
+Vector6 PointVelocity(const mjModel* m, const mjData* d, int body, const Vector3& p) {
+  mjtNum v[6];
+  mj_objectVelocity(m, d, mjOBJ_BODY, body, v, 0);  // at the body's frame origin
+  const Vector3 w(v[0], v[1], v[2]);
+  const Vector3 o(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+  Vector6 out;
+  out << w, Vector3(v[3], v[4], v[5]) + w.cross(p - o);
+  return out;
+}
+
+// Adds the wrench (f, t) acting at point p (world) to a body's entry of an xfrc_applied-like
+// array (force and torque about the body's COM, world axes).
+void AddWrenchAt(const mjData* d, mjtNum* xfrc, int body, const Vector3& f, const Vector3& t,
+                 const Vector3& p) {
+  const Vector3 com(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
+  const Vector3 t_com = t + (p - com).cross(f);
+  for (int c = 0; c < 3; ++c) {
+    xfrc[6 * body + c] += f[c];
+    xfrc[6 * body + 3 + c] += t_com[c];
+  }
+}
+
+}  // namespace
+
+void SimCellData::ThreadForces() {
+  // The threads' share of xfrc_applied is replaced each step; anything else there stays.
+  mjData* d = d_.get();
+  const int n = 6 * m_->nbody;
+  if (static_cast<int>(thread_xfrc_.size()) != n) thread_xfrc_.assign(n, 0.0);
+  for (int k = 0; k < n; ++k) {
+    d->xfrc_applied[k] -= thread_xfrc_[k];
+    thread_xfrc_[k] = 0.0;
+  }
+  for (int i = 0; i < cell_->num_threads(); ++i) ApplyThread(i);
+  for (int k = 0; k < n; ++k) d->xfrc_applied[k] += thread_xfrc_[k];
+}
+
+void SimCellData::ApplyThread(int i) {
+  const mjModel* m = m_.get();
+  mjData* d = d_.get();
+  const CellThread& ct = cell_->thread(i);
+  const ThreadSpec& t = ct.spec;
+  ThreadState& st = threads_[i];
+  const Isometry3 X_WA = BodyPose(d, ct.bolt_body) * t.X_PA;
+  const Isometry3 X_WN = BodyPose(d, ct.nut_body) * t.X_NA;
+  const Isometry3 X_AN = X_WA.inverse() * X_WN;
+  const Matrix3& R_WA = X_WA.linear();
+  const Vector3 p = X_AN.translation();
+  const Matrix3 R = X_AN.linear();
+  const double s = p.z();
+  const double r = std::hypot(p.x(), p.y());
+  // The turn about the axis, unwrapped over revolutions.
+  const double raw = std::atan2(R(1, 0) - R(0, 1), R(0, 0) + R(1, 1));
+  if (!st.have_angle) {
+    st.theta = st.theta_raw = raw;
+    st.have_angle = true;
+  }
+  st.theta += std::remainder(raw - st.theta_raw, 2.0 * M_PI);
+  st.theta_raw = raw;
+  const Vector3 tilt = Vector3::UnitZ().cross(R.col(2));  // small-angle rotation about x, y
+  // Relative velocity of the nut's point at N over the bolt's, in A.
+  const Vector3 p_W = X_WN.translation();
+  const Vector6 V_rel = PointVelocity(m, d, ct.nut_body, p_W) - PointVelocity(m, d, ct.bolt_body, p_W);
+  const Vector3 w = R_WA.transpose() * V_rel.head<3>();
+  const Vector3 v = R_WA.transpose() * V_rel.tail<3>();
+
+  ThreadTruth& tr = st.truth;
+  // On the pilot: inside capture_radius past the end. Off it (or pulled off), free.
+  if (st.on_pilot && (s < -0.001 || r > t.face_radius)) st.on_pilot = tr.engaged = false;
+  if (!st.on_pilot && s > 0.0 && s < t.pilot + 0.001 && r < t.capture_radius && tilt.norm() < 0.2)
+    st.on_pilot = true;
+  if (st.on_pilot && !tr.engaged && s >= t.pilot) {
+    tr.engaged = true;  // the thread catches where the nut is: depth s lies on the helix
+    st.theta0 = st.theta - 2.0 * M_PI * (s - t.pilot) / t.pitch;
+  }
+  if (tr.engaged && s < t.pilot - 0.5 * t.pitch) tr.engaged = false;  // unscrewed off
+  tr.depth = s;
+  Vector3 f_A = Vector3::Zero(), t_A = Vector3::Zero();  // on the nut, at N, in A
+  // Critical-ish damping for the flank springs against the nut's own mass (it may be free).
+  const double mass = m->body_mass[ct.nut_body];
+  const double c_lin = 0.5 * 2.0 * std::sqrt(t.stiffness * mass);
+  const double inertia = m->body_inertia[3 * ct.nut_body];
+  const double c_tilt = 0.5 * 2.0 * std::sqrt(t.tilt_stiffness * inertia);
+  if (st.on_pilot) {
+    // Coaxial on the pilot and on the thread: radial and tilt springs.
+    // The flanks' radial play: free inside it, stiff beyond.
+    const double c_rad = 0.5 * 2.0 * std::sqrt(t.radial_stiffness * mass);
+    if (r > t.radial_play) {
+      const double f_r = -t.radial_stiffness * (r - t.radial_play);
+      f_A.x() = f_r * p.x() / r - c_rad * v.x();
+      f_A.y() = f_r * p.y() / r - c_rad * v.y();
+    }
+    t_A.x() = -t.tilt_stiffness * tilt.x() - c_tilt * w.x();
+    t_A.y() = -t.tilt_stiffness * tilt.y() - c_tilt * w.y();
+    tr.clamp_force = 0.0;
+  }
+  if (tr.engaged) {
+    const double lead = t.pitch / (2.0 * M_PI);
+    // On the helix g = (s - pilot) - lead (theta - theta0).
+    const double g = s - t.pilot - lead * (st.theta - st.theta0);
+    const double gd = v.z() - lead * w.z();
+    const double F_g = -t.stiffness * g - c_lin * gd;
+    f_A.z() = F_g;
+    // Helix reaction plus flank friction: the running torque and mu r_m of the load.
+    const double friction = t.running_torque + t.friction * t.mean_radius * std::abs(F_g);
+    // Coulomb friction smoothed over w_eps; its slope friction / w_eps acts as a damper on the
+    // nut, kept inside the explicit limit for the free nut's inertia about the axis.
+    const double I_axis = std::max(m->body_inertia[3 * ct.nut_body + 2], 1e-12);
+    const double w_eps = std::max(0.05, 2.0 * friction * m->opt.timestep / I_axis);
+    t_A.z() = -lead * F_g - friction * std::tanh(w.z() / w_eps);
+    tr.turns = (st.theta - st.theta0) / (2.0 * M_PI);
+    tr.clamp_force = F_g;
+  } else if (!st.on_pilot && s > 0.0 && r < t.face_radius) {
+    // On the bolt's end face, off the thread: pushed back out (the bore does not let the nut
+    // past the bolt's end off the axis; the push is capped should it ever be deep).
+    f_A.z() = -t.stiffness * std::min(s, 0.001) - c_lin * v.z();
+    tr.clamp_force = 0.0;
+  } else if (!st.on_pilot) {
+    tr.clamp_force = 0.0;
+  }
+  if (f_A.isZero() && t_A.isZero()) return;
+  const Vector3 f_W = R_WA * f_A, t_W = R_WA * t_A;
+  AddWrenchAt(d, thread_xfrc_.data(), ct.nut_body, f_W, t_W, p_W);
+  AddWrenchAt(d, thread_xfrc_.data(), ct.bolt_body, -f_W, -t_W, p_W);
+
+  // A grasp of the nut holds at most grip_torque about the axis; more and the fingers slip
+  // and the grip is lost. The torque the grasp must give is what balances the thread and the
+  // nut's other contacts (not the fingers'); the nut's inertia is neglected.
+  if (ct.grip_torque <= 0.0) return;
+  for (size_t a = 0; a < arms_.size(); ++a) {
+    ArmState& as = arms_[a];
+    if (as.held_part != ct.nut_body) continue;
+    const CellArm& ca = cell_->arms_[a];
+    const Vector3 axis = R_WA.col(2);
+    double tau = t_A.z();
+    mjtNum cf[6];
+    for (int k = 0; k < d->ncon; ++k) {
+      const mjContact& c = d->contact[k];
+      const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+      if (b1 != ct.nut_body && b2 != ct.nut_body) continue;
+      const int other = b1 == ct.nut_body ? b2 : b1;
+      if (other == ca.grasp_body ||
+          std::find(ca.finger_body.begin(), ca.finger_body.end(), other) != ca.finger_body.end())
+        continue;
+      mj_contactForce(m, d, k, cf);
+      // Contact frame rows are the normal and tangents; the force acts on body2 (geom2).
+      Vector3 f = Vector3::Zero();
+      for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) f[col] += c.frame[3 * row + col] * cf[row];
+      if (b1 == ct.nut_body) f = -f;
+      const Vector3 at(c.pos[0], c.pos[1], c.pos[2]);
+      tau += ((at - p_W).cross(f)).dot(axis);
+    }
+    if (std::abs(tau) > ct.grip_torque) {
+      if (as.weld_eq >= 0) m_->eq_active[as.weld_eq] = 0;
+      as.held_part = -1;
+      ++tr.grip_slips;
+    }
+  }
 }
 
 void SimCellData::Sample() {

@@ -67,6 +67,22 @@ struct CellArm {
   double finger_open = 0.0;          // finger opening when released [m]
 };
 
+// A <thread> between two part bodies (ThreadSpec), indexed in the MuJoCo model.
+struct CellThread {
+  ThreadSpec spec;
+  int bolt_body = -1, nut_body = -1;
+  double grip_torque = 0.0;          // the nut part's grip_torque [Nm]
+};
+
+// What a thread is doing now (truth: tests and reports).
+struct ThreadTruth {
+  bool engaged = false;
+  double depth = 0.0;        // s: the nut's entry along the thread axis past its start [m]
+  double turns = 0.0;        // turns since the thread caught [-]
+  double clamp_force = 0.0;  // flank force along the axis on the nut, + = towards the seat [N]
+  int grip_slips = 0;        // grasps of the nut lost to torque
+};
+
 class SimCell {
  public:
   static std::shared_ptr<const SimCell> Create(const StationModel& station,
@@ -83,6 +99,8 @@ class SimCell {
   int FindArm(const std::string& name) const;   // "<robot>/<arm>", -1 when absent
   int FindSensor(const std::string& name) const;
   int FindPartBody(const std::string& name) const;
+  int num_threads() const { return static_cast<int>(threads_.size()); }
+  const CellThread& thread(int i) const { return threads_[i]; }
   int FindFixtureBody(const std::string& name) const;
   // Pairs of robot bodies excluded from collision (adjacent or overlapping at start).
   const std::vector<std::pair<std::string, std::string>>& excludes() const { return excludes_; }
@@ -98,6 +116,7 @@ class SimCell {
   std::vector<int> sensor_adr_;      // sensordata address of force (torque follows at +3)
   std::vector<double> sensor_sign_;  // +1 table (site body = sensed side), -1 wrist
   std::vector<std::vector<int>> robot_qpos_adr_;  // per robot: qpos address per q index
+  std::vector<CellThread> threads_;
   std::vector<JointFriction> friction_;           // every movable robot joint
   friend class SimCellData;
 };
@@ -161,8 +180,8 @@ class SimCellData {
   // speed v [m/s] and rotational speed w [rad/s]. Throws InputError when unreachable.
   void MoveL(int arm, const Isometry3& X_WT_target, const Isometry3& X_ET, double v, double w);
   bool MotionDone(int arm) const;
-  // Closes the gripper on `part`; the grasp becomes a weld once the fingers stop. Returns
-  // when called; GripDone tells the outcome (true = holding, false = nothing between).
+  // Closes the gripper on `part` (empty: on nothing); the grasp becomes a weld once the
+  // fingers stop. Returns at once; GripperSettled and Holding tell the outcome.
   void Grip(int arm, const std::string& part);
   void Release(int arm);
   bool GripperSettled(int arm) const;
@@ -180,6 +199,7 @@ class SimCellData {
   ArmVector QRefActive(int arm) const;       // references the servo is tracking now
   Vector6 TrueFtRaw(int sensor) const;       // noiseless, tared, undelayed
   double MaxContactForce() const;            // largest normal contact force now [N]
+  const ThreadTruth& TrueThread(int thread) const { return threads_[thread].truth; }
   const mjData* mj() const { return d_.get(); }
   const mjModel* mj_model() const { return m_.get(); }
   mjData* mutable_mj() { return d_.get(); }
@@ -223,7 +243,20 @@ class SimCellData {
     Isometry3 grasp_offset = Isometry3::Identity();
   };
 
+  struct ThreadState {
+    ThreadTruth truth;
+    double theta = 0.0;        // unwrapped turn of the nut about the axis [rad]
+    double theta_raw = 0.0;    // last wrapped angle
+    double theta0 = 0.0;       // the turn at which depth `pilot` lies on the helix
+    bool on_pilot = false;     // inside capture_radius past the bolt's end (or engaged)
+    bool have_angle = false;
+  };
+
   double Quantize(const CellArm& a, int k, double q) const;
+  // Thread forces (after mj_step1: positions and velocities are current) and the slip of a
+  // grasp the nut's torque overcomes.
+  void ThreadForces();
+  void ApplyThread(int i);
   void NativeTick(int arm);
   void PhysicsSubstep(int substep);
   void Sample();
@@ -243,6 +276,8 @@ class SimCellData {
   std::vector<FtMeasurement> ft_meas_;
   std::vector<Eigen::VectorXd> q_robot_;   // per robot joint vector (gravity model input)
   std::vector<double> q_stick_;            // per JointFriction: anchor of the stick spring
+  std::vector<ThreadState> threads_;
+  std::vector<mjtNum> thread_xfrc_;        // the threads' part of xfrc_applied
 };
 
 }  // namespace fc

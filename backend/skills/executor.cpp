@@ -5,10 +5,12 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <sstream>
 
 #include "backend/control/itasc.h"
 #include "backend/control/multi_chain.h"
 #include "backend/estimation/grasp_offset_kalman.h"
+#include "backend/estimation/motor_torque_wrench.h"
 #include "station/errors.h"
 
 namespace fc {
@@ -55,7 +57,8 @@ class Run {
   // The transition check of one sample: the monitor sees the outputs, their forces and the
   // magnitude of the measured force at the skill's sensor.
   TransitionCheck CheckState(const StateMachine& sm, StateMonitor* monitor, int state,
-                             const double* F_y, const double* y, int sensor);
+                             const double* F_y, const double* y, const std::vector<int>& sensors,
+                             const int* arms, int n_arms);
   // A fired transition: true to go on in *state (the next one), false when the skill ended
   // (*ok false when it failed, with the reason).
   bool FollowTransition(const StateMachine& sm, const TransitionCheck& c, int* state,
@@ -65,15 +68,58 @@ class Run {
   void StartNative(const Instruction& in, const std::string& field_prefix);
   enum class Poll { kRunning, kDone, kFailed };
   Poll PollNative(const Instruction& in, double t_start);
-  // The controller's idea of a sensor's pose: a table sensor's from the station, a wrist
-  // sensor's from its arm's measured joints (never the simulator's truth).
-  Isometry3 SensorPose(int sensor) const {
-    const SensorSpec& s = p_.station.spec.sensors[sensor];
-    const int arm = sensor_arm_[sensor];
-    if (arm < 0) return p_.station.SensorPose(s);
-    const CellArm& a = cell_->arm(arm);
-    return a.X_WB * ArmForward(p_.station.robots[a.robot], a.chain, data_.ReadArm(arm).q) * s.X_MS;
+  // Sensors by index: the station's F/T sensors first, then its force estimators
+  // (<sensor type="estimated">, thesis 8.3), which read like wrist sensors.
+  int num_ft() const { return static_cast<int>(p_.station.spec.sensors.size()); }
+  bool IsEstimated(int sensor) const { return sensor >= num_ft(); }
+  int SensorIndex(const std::string& name) const {
+    const int ft = cell_->FindSensor(name);
+    if (ft >= 0) return ft;
+    const auto& list = p_.station.spec.force_estimators;
+    for (size_t i = 0; i < list.size(); ++i)
+      if (list[i].name == name) return num_ft() + static_cast<int>(i);
+    FC_DEMAND(false);  // the project loader checked the name
+    return -1;
   }
+  std::vector<int> SensorIndices(const std::string& names) const {
+    std::vector<int> out;
+    std::istringstream is(names);
+    std::string n;
+    while (is >> n) out.push_back(SensorIndex(n));
+    return out;
+  }
+  const FtMeasurement& ReadWrench(int sensor) const {
+    return IsEstimated(sensor) ? estimators_[sensor - num_ft()].reading : data_.ReadFt(sensor);
+  }
+  void Tare(int sensor) {
+    if (IsEstimated(sensor)) {
+      Estimator& e = estimators_[sensor - num_ft()];
+      e.est.Tare();
+      e.reading.F_S_S.setZero();
+    } else {
+      data_.TareFt(sensor);
+    }
+  }
+  // The cell arm a sensor rides on, -1 for a table sensor.
+  int SensorArm(int sensor) const {
+    return IsEstimated(sensor) ? estimators_[sensor - num_ft()].arm : sensor_arm_[sensor];
+  }
+  // The controller's idea of a sensor's pose: a table sensor's from the station, a wrist
+  // sensor's (or an estimator's frame) from its arm's measured joints (never the truth).
+  Isometry3 SensorPose(int sensor) const {
+    const int arm = SensorArm(sensor);
+    if (arm < 0) return p_.station.SensorPose(p_.station.spec.sensors[sensor]);
+    const Isometry3& X_MS = IsEstimated(sensor)
+                                ? p_.station.spec.force_estimators[sensor - num_ft()].X_MS
+                                : p_.station.spec.sensors[sensor].X_MS;
+    const CellArm& a = cell_->arm(arm);
+    return a.X_WB * ArmForward(p_.station.robots[a.robot], a.chain, data_.ReadArm(arm).q) * X_MS;
+  }
+  // Each sample: the estimators see the arms' measured joints and motor torques.
+  void UpdateEstimators();
+  // The gripper commands of a state, given on entry; the grippers' state for the monitor.
+  void EnterGrippers(const SkillState& st, const int* arms, int n_arms);
+  std::array<int, 2> GripperStates(const int* arms, int n_arms) const;
   int ArmIndex(const std::string& name) const {
     const int a = cell_->FindArm(name);
     FC_DEMAND(a >= 0);
@@ -90,14 +136,58 @@ class Run {
   int log_arm_ = 0;
   int log_sensor_ = -1;
   std::vector<int> sensor_arm_;  // per sensor: the cell arm a wrist sensor rides on, or -1
+  struct Estimator {
+    int arm = -1;
+    MotorTorqueWrench est;
+    FtMeasurement reading;
+  };
+  std::vector<Estimator> estimators_;
+  std::vector<Eigen::VectorXd> robot_q_;  // per robot: the joints the estimators' gravity sees
 
   const ItascController* active_ctrl_ = nullptr;
   const MultiChainItasc* active_multi_ = nullptr;  // two-arm skills: chain 0 is logged
   int log_step_ = -1;  // in a parallel block: the logged arm's current step
 };
 
+void Run::UpdateEstimators() {
+  for (Estimator& e : estimators_) {
+    const CellArm& ca = cell_->arm(e.arm);
+    // The gravity model wants the whole robot: the other arms' measured joints.
+    for (int k = 0; k < cell_->num_arms(); ++k) {
+      const CellArm& other = cell_->arm(k);
+      if (k == e.arm || other.robot != ca.robot) continue;
+      robot_q_[ca.robot].resize(p_.station.robots[ca.robot].nq);
+      const ArmVector& q = data_.ReadArm(k).q;
+      for (size_t j = 0; j < other.q_index.size(); ++j) robot_q_[ca.robot][other.q_index[j]] = q[j];
+    }
+    e.est.SetRobotQ(robot_q_[ca.robot]);
+    const ArmMeasurement& m = data_.ReadArm(e.arm);
+    e.est.Update(m.q, m.tau_ref);
+    e.reading.t = m.t;
+    e.reading.F_S_S = e.est.F_T_T();
+  }
+}
+
+void Run::EnterGrippers(const SkillState& st, const int* arms, int n_arms) {
+  for (const GripperAction& g : st.grippers) {
+    FC_DEMAND(g.arm < n_arms);
+    if (g.close)
+      data_.Grip(arms[g.arm], g.part);
+    else
+      data_.Release(arms[g.arm]);
+  }
+}
+
+std::array<int, 2> Run::GripperStates(const int* arms, int n_arms) const {
+  std::array<int, 2> out = {-1, -1};
+  for (int k = 0; k < n_arms; ++k)
+    out[k] = !data_.GripperSettled(arms[k]) ? -1 : data_.Holding(arms[k]) ? 1 : 0;
+  return out;
+}
+
 bool Run::TickAndLog() {
   data_.Tick();
+  UpdateEstimators();
   RunSample s;
   s.t = data_.time();
   s.step = log_step_ >= 0 ? log_step_ : static_cast<int>(result_.steps.size()) - 1;
@@ -106,7 +196,7 @@ bool Run::TickAndLog() {
   s.qd = m.qd;
   s.tau_ref = m.tau_ref;
   if (log_sensor_ >= 0) {
-    s.F_S_S = data_.ReadFt(log_sensor_).F_S_S;
+    s.F_S_S = ReadWrench(log_sensor_).F_S_S;
     s.f_W = SensorPose(log_sensor_).linear() * s.F_S_S.head<3>();
   }
   s.true_contact_force = data_.MaxContactForce();
@@ -164,7 +254,10 @@ bool Run::TickAndLog() {
     Fail("timeout: the program did not finish within " + std::to_string(o_.max_time) + " s");
     return false;
   }
-  if (active_ctrl_ == nullptr && active_multi_ == nullptr && f > kNativeForceLimit) {
+  // An estimated wrench is not watched during native moves: it is tared for a skill and
+  // neglects the arm's dynamics (the robot controller's own collision supervision is there).
+  const bool measured = log_sensor_ >= 0 && !IsEstimated(log_sensor_);
+  if (measured && active_ctrl_ == nullptr && active_multi_ == nullptr && f > kNativeForceLimit) {
     Fail("safety force limit during a native move: |F| = " + std::to_string(f) + " N");
     return false;
   }
@@ -199,9 +292,9 @@ bool Run::Skill(const Instruction& in) {
   const int a = ArmIndex(in.arm);
   const CellArm& ca = cell_->arm(a);
   const RobotModel& rm = p_.station.robots[ca.robot];
-  const int sensor = cell_->FindSensor(in.sensor);
+  const int sensor = SensorIndex(in.sensor);
   // Bias the sensor before the guarded motions (held tools and parts weigh on a wrist sensor).
-  data_.TareFt(sensor);
+  Tare(sensor);
   ItascController ctrl(&rm, &ca.chain, ca.X_WB);
   ctrl.SetLevel(sm.level);
   // Hand-over from the native controller (thesis 3.2): start from its references.
@@ -254,6 +347,8 @@ bool Run::Skill(const Instruction& in) {
     result_.steps.back().threshold = st.threshold;
     result_.steps.back().search_output = st.search_output;
     monitor.Enter(data_.time(), ctrl.y().data());
+    EnterGrippers(st, &a, 1);
+    if (st.tare) Tare(sensor);
     const Vector6 y_enter = ctrl.y();
     // Learned search (thesis 4.3): the first learning velocity output of the state.
     int learn_out = -1;
@@ -283,7 +378,7 @@ bool Run::Skill(const Instruction& in) {
     bool rebase = false;
     while (true) {
       const ArmMeasurement& m = data_.ReadArm(a);
-      const FtMeasurement& f = data_.ReadFt(sensor);
+      const FtMeasurement& f = ReadWrench(sensor);
       if (schedule) {
         const double d = std::abs(ctrl.y()[learn_out] - y_enter[learn_out]);
         const double v = schedule->SearchSpeedAt(d);
@@ -349,7 +444,7 @@ bool Run::Skill(const Instruction& in) {
         }
       }
       const TransitionCheck c =
-          CheckState(sm, &monitor, si, ctrl.F_y().data(), ctrl.y().data(), sensor);
+          CheckState(sm, &monitor, si, ctrl.F_y().data(), ctrl.y().data(), {sensor}, &a, 1);
       if (c.result == TransitionCheck::Result::kStay) continue;
       EndStep(c.reason, c.signal);
       // A rotation this state controlled is held where it ended from now on (rotations no
@@ -378,12 +473,15 @@ bool Run::Skill(const Instruction& in) {
 }
 
 TransitionCheck Run::CheckState(const StateMachine& sm, StateMonitor* monitor, int state,
-                                const double* F_y, const double* y, int sensor) {
+                                const double* F_y, const double* y,
+                                const std::vector<int>& sensors, const int* arms, int n_arms) {
   MonitorInput mi;
   mi.t = data_.time();
   mi.F_y = F_y;
   mi.y = y;
-  mi.f_norm = data_.ReadFt(sensor).F_S_S.head<3>().norm();
+  for (int sensor : sensors)
+    mi.f_norm = std::max(mi.f_norm, ReadWrench(sensor).F_S_S.head<3>().norm());
+  mi.gripper = GripperStates(arms, n_arms);
   return monitor->Check(sm, state, mi);
 }
 
@@ -417,8 +515,19 @@ bool Run::TwoArmSkill(const Instruction& in) {
   }
   MultiChainItasc mc(ma);
   mc.SetLevel(sm.level);
-  const int sensor = cell_->FindSensor(in.sensor);
-  data_.TareFt(sensor);
+  // Each chain reads the skill's sensor on its tip arm, else its first table sensor, else
+  // the first one listed.
+  const std::vector<int> sensors = SensorIndices(in.sensor);
+  for (int sensor : sensors) Tare(sensor);
+  std::vector<int> chain_sensor;
+  for (const ChainDecl& d : sm.chains) {
+    int pick = -1;
+    for (int s : sensors)
+      if (pick < 0 && SensorArm(s) == arms[d.tip_arm]) pick = s;
+    for (int s : sensors)
+      if (pick < 0 && SensorArm(s) < 0) pick = s;
+    chain_sensor.push_back(pick >= 0 ? pick : sensors.front());
+  }
   // Hand-over: both arms start from their native references.
   MultiVector q_meas(mc.ndof()), q_ref(mc.ndof());
   for (int k = 0; k < 2; ++k) {
@@ -458,17 +567,29 @@ bool Run::TwoArmSkill(const Instruction& in) {
   bool ok = true;
   active_multi_ = &mc;
   MultiVector q(mc.ndof()), qd(mc.ndof());
+  bool first_state = true;
   while (ok) {
     const SkillState& st = sm.states[si];
     for (size_t c = 0; c < sm.chains.size(); ++c)
       for (int i = 0; i < 6; ++i) {
         const int k = mc.output_index(static_cast<int>(c), i);
-        mc.SetConstraint(k, sm.ChainConstraint(si, static_cast<int>(c), i, mc.y()[k]));
+        // An output held on from a position-controlled state keeps that state's reference,
+        // not the measurement of the moment (a contact let go springs the arm back: holding
+        // the transient would hold the wrong place).
+        const ConstraintSpec6& before = mc.constraint(k);
+        const bool keep = !first_state && before.type == ConstraintType::kPosition &&
+                          st.chain_outputs[c][i].kind == OutputSpec::Kind::kHold;
+        mc.SetConstraint(k, sm.ChainConstraint(si, static_cast<int>(c), i,
+                                               keep ? before.y_ref : mc.y()[k]));
       }
+    first_state = false;
     BeginStep(st.name, "skill", sm.name, in.arm + "+" + in.arm2);
     result_.steps.back().threshold = st.threshold;
     result_.steps.back().search_output = st.search_output;
     monitor.Enter(data_.time(), mc.y().data(), n_out);
+    EnterGrippers(st, arms, 2);
+    if (st.tare)
+      for (int sensor : sensors) Tare(sensor);
     while (true) {
       for (int k = 0; k < 2; ++k) {
         const ArmMeasurement& m = data_.ReadArm(arms[k]);
@@ -476,9 +597,9 @@ bool Run::TwoArmSkill(const Instruction& in) {
         q.segment(mc.joint_offset(k), n) = m.q;
         qd.segment(mc.joint_offset(k), n) = m.qd;
       }
-      const FtMeasurement& f = data_.ReadFt(sensor);
       for (size_t c = 0; c < sm.chains.size(); ++c)
-        mc.SetWrench(static_cast<int>(c), f.F_S_S, SensorPose(sensor));
+        mc.SetWrench(static_cast<int>(c), ReadWrench(chain_sensor[c]).F_S_S,
+                     SensorPose(chain_sensor[c]));
       mc.Tick(q, qd, h);
       for (int k = 0; k < 2; ++k) {
         const int n = static_cast<int>(data_.ReadArm(arms[k]).q.size());
@@ -489,7 +610,8 @@ bool Run::TwoArmSkill(const Instruction& in) {
         ok = false;
         break;
       }
-      const TransitionCheck c = CheckState(sm, &monitor, si, mc.F_y().data(), mc.y().data(), sensor);
+      const TransitionCheck c =
+          CheckState(sm, &monitor, si, mc.F_y().data(), mc.y().data(), sensors, arms, 2);
       if (c.result == TransitionCheck::Result::kStay) continue;
       EndStep(c.reason, c.signal);
       if (FollowTransition(sm, c, &si, &transitions, &ok)) break;
@@ -557,7 +679,7 @@ Run::Poll Run::PollNative(const Instruction& in, double t_start) {
       return data_.MotionDone(a) ? Poll::kDone : Poll::kRunning;
     case Instruction::Kind::kGrip:
       if (!ticked || !data_.GripperSettled(a)) return Poll::kRunning;
-      if (!data_.Holding(a)) {
+      if (!in.part.empty() && !data_.Holding(a)) {
         Fail("grip " + in.part + ": the part is not between the fingers");
         return Poll::kFailed;
       }
@@ -649,6 +771,19 @@ RunResult Run::Execute() {
   result_.seed = o_.seed;
   for (const SensorSpec& s : p_.station.spec.sensors)
     sensor_arm_.push_back(s.IsWrist() ? cell_->FindArm(s.mount) : -1);
+  robot_q_.resize(p_.station.robots.size());
+  for (size_t r = 0; r < p_.station.robots.size(); ++r) robot_q_[r] = p_.station.InitialQ(static_cast<int>(r));
+  for (const ForceEstimatorSpec& x : p_.station.spec.force_estimators) {
+    const int arm = cell_->FindArm(x.mount);
+    FC_DEMAND(arm >= 0);
+    const CellArm& ca = cell_->arm(arm);
+    MotorTorqueWrenchOptions eo;
+    eo.sample_time = cell_->sample_time();
+    eo.cutoff_hz = x.cutoff_hz;
+    const Vector3 g_B = ca.X_WB.linear().transpose() * Vector3(0, 0, -9.81);
+    estimators_.push_back(
+        {arm, MotorTorqueWrench(p_.station.robots[ca.robot], ca.arm, x.X_MS, g_B, eo), {}});
+  }
   // Part poses drawn from their uncertainty with the run's seed (separate stream).
   std::mt19937_64 part_rng(o_.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -685,13 +820,16 @@ RunResult Run::Execute() {
   }
   for (const Instruction& in : p_.program) {
     if (in.kind == Instruction::Kind::kSkill) {
-      log_sensor_ = cell_->FindSensor(in.sensor);
+      log_sensor_ = SensorIndices(in.sensor).front();
       break;
     }
   }
   if (log_sensor_ < 0 && !p_.station.spec.sensors.empty()) log_sensor_ = 0;
   result_.logged_arm = cell_->arm(log_arm_).name;
-  if (log_sensor_ >= 0) result_.logged_sensor = p_.station.spec.sensors[log_sensor_].name;
+  if (log_sensor_ >= 0)
+    result_.logged_sensor = IsEstimated(log_sensor_)
+                                ? p_.station.spec.force_estimators[log_sensor_ - num_ft()].name
+                                : p_.station.spec.sensors[log_sensor_].name;
   const CellArm& la = cell_->arm(log_arm_);
   for (int j : p_.station.robots[la.robot].arms[la.arm].joints)
     result_.joint_names.push_back(p_.station.robots[la.robot].joints[j].name);
@@ -715,6 +853,8 @@ RunResult Run::Execute() {
   }
   for (const PartSpec& part : p_.station.spec.parts)
     result_.final_part_poses.emplace_back(part.name, data_.TruePartPose(part.name));
+  for (int i = 0; i < cell_->num_threads(); ++i)
+    result_.final_threads.emplace_back(cell_->thread(i).spec.name, data_.TrueThread(i));
   // Success criteria from the simulator's truth.
   bool criteria_ok = true;
   for (const PoseCriterion& c : p_.success) {

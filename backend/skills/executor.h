@@ -85,6 +85,7 @@ struct RunResult {
   std::vector<RunSample> samples;
   std::vector<std::pair<std::string, Isometry3>> initial_part_poses;  // drawn truth
   std::vector<std::pair<std::string, Isometry3>> final_part_poses;    // truth at the end
+  std::vector<std::pair<std::string, ThreadTruth>> final_threads;     // truth at the end
   std::vector<GraspEstimateSample> grasp_estimates;   // states with estimate_grasp
   // Learned searches used in this run: key "skill/state", the distance to the contact [m],
   // and whether the fast schedule was active.

@@ -1,5 +1,7 @@
 #include "backend/skills/program.h"
 
+#include <sstream>
+
 #include <filesystem>
 
 #include "station/errors.h"
@@ -113,9 +115,11 @@ Project LoadProject(const std::string& path_in) {
                                e.Vec3("offset_rpy_deg", Vector3::Zero()) * (M_PI / 180.0));
       in.arm = e.String("arm");
       CheckArm(S, e, in.arm);
-      in.part = e.String("part");
-      if (S.FindPart(in.part) == nullptr) e.Fail("@part", "unknown part '" + in.part + "'");
-      in.label = "grip " + in.part;
+      // Without a part the fingers close on nothing (to push with them, thesis 3.3's nuts).
+      in.part = e.String("part", "");
+      if (!in.part.empty() && S.FindPart(in.part) == nullptr)
+        e.Fail("@part", "unknown part '" + in.part + "'");
+      in.label = in.part.empty() ? "close gripper" : "grip " + in.part;
     } else if (kind == "release") {
       e.AllowAttributes({"arm"});
       in.kind = Instruction::Kind::kRelease;
@@ -135,7 +139,17 @@ Project LoadProject(const std::string& path_in) {
       in.arm = e.String("arm");
       CheckArm(S, e, in.arm);
       in.sensor = e.String("sensor");
-      if (S.FindSensor(in.sensor) == nullptr) e.Fail("@sensor", "unknown sensor '" + in.sensor + "'");
+      // One sensor, or for a two-arm skill several (each chain uses the one on its tip arm).
+      std::istringstream names(in.sensor);
+      std::string name;
+      int count = 0;
+      while (names >> name) {
+        ++count;
+        if (S.FindSensor(name) == nullptr && S.FindForceEstimator(name) == nullptr)
+          e.Fail("@sensor", "unknown sensor '" + name + "'");
+      }
+      if (count == 0) e.Fail("@sensor", "names no sensor");
+      if (count > 1 && !e.Has("arm2")) e.Fail("@sensor", "several sensors need a two-arm skill (arm2)");
       in.skill_file = ResolvePath(e.String("file"), p.folder);
       if (e.Has("grasp_truth")) {
         in.grasp_truth = e.String("grasp_truth");

@@ -60,6 +60,8 @@ std::string Condition::Describe() const {
       return "#" + name + op + Fmt(threshold, 0);
     case Kind::kConverged:
       return name + " converged";
+    case Kind::kGripped:
+      return std::string("gripper ") + name + (greater ? " holding" : " settled empty");
     case Kind::kAll:
     case Kind::kAny: {
       std::string s = kind == Kind::kAll ? "all(" : "any(";
@@ -194,7 +196,7 @@ ConstraintSpec6 ConstraintOf(const OutputSpec& o, int output, double y_hold) {
       c.type = ConstraintType::kVelocity;
       c.yd_ref = o.value;
       c.v_max = o.v_max > 0 ? o.v_max : std::abs(o.value) * 1.01;
-      c.a_max = rotational ? 2.0 : 0.5;
+      c.a_max = o.a_max > 0 ? o.a_max : rotational ? 2.0 : 0.5;
       return c;
     case OutputSpec::Kind::kForce:
       c.type = ConstraintType::kForce;
@@ -210,7 +212,7 @@ ConstraintSpec6 ConstraintOf(const OutputSpec& o, int output, double y_hold) {
       c.y_ref = o.kind == OutputSpec::Kind::kPosition ? o.value : y_hold;
       c.K = 8.0;
       c.v_max = o.v_max > 0 ? o.v_max : (rotational ? 0.3 : 0.05);
-      c.a_max = rotational ? 3.0 : 0.5;
+      c.a_max = o.a_max > 0 ? o.a_max : rotational ? 3.0 : 0.5;
       return c;
   }
   return c;
@@ -267,6 +269,11 @@ bool StateMonitor::Eval(const Condition& c, const MonitorInput& in, bool armed, 
       *signal = it != in.converged.end() && it->second ? 1.0 : 0.0;
       *leaf = &c;
       return *signal > 0.5;
+    }
+    case Condition::Kind::kGripped: {
+      *signal = in.gripper[c.arm];
+      *leaf = &c;
+      return in.gripper[c.arm] == (c.greater ? 1 : 0);
     }
     case Condition::Kind::kAll: {
       // All children are evaluated (no short cut), the first one names the value.
@@ -456,9 +463,20 @@ Condition ParseCondition(const Element& e, const ChainIds& chains) {
     c.kind = Condition::Kind::kConverged;
     c.name = e.String("estimator");
     if (c.name != "grasp") e.Fail("@estimator", "unknown estimator '" + c.name + "' (known: grasp)");
+  } else if (n == "gripped") {
+    e.AllowAttributes({"arm", "holding"});
+    e.AllowChildren({});
+    c.kind = Condition::Kind::kGripped;
+    c.name = e.String("arm", "arm");
+    if (c.name != "arm" && c.name != "arm2") e.Fail("@arm", "must be arm or arm2");
+    c.arm = c.name == "arm2" ? 1 : 0;
+    const std::string h = e.String("holding", "true");
+    if (h != "true" && h != "false") e.Fail("@holding", "must be true or false");
+    c.greater = h == "true";
   } else if (n == "all" || n == "any") {
     e.AllowAttributes({});
-    e.AllowChildren({"force", "position", "travel", "time", "counter", "converged", "all", "any"});
+    e.AllowChildren({"force", "position", "travel", "time", "counter", "converged", "gripped",
+                     "all", "any"});
     c.kind = n == "all" ? Condition::Kind::kAll : Condition::Kind::kAny;
     for (const Element& ch : e.Children()) c.children.push_back(ParseCondition(ch, chains));
     if (c.children.size() < 2) e.Fail("", n + " needs at least two conditions");
@@ -550,11 +568,11 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
     if (!ids.insert(e.String("id")).second) e.Fail("@id", "duplicate state id");
   for (const Element& e : states) {
     if (two_arm) {
-      e.AllowAttributes({"id", "timeout"});
-      e.AllowChildren({"position", "velocity", "force", "transition"});
+      e.AllowAttributes({"id", "timeout", "tare"});
+      e.AllowChildren({"position", "velocity", "force", "gripper", "transition"});
     } else {
-      e.AllowAttributes({"id", "frame", "tool", "timeout", "estimate_grasp"});
-      e.AllowChildren({"position", "velocity", "force", "orientation", "transition"});
+      e.AllowAttributes({"id", "frame", "tool", "timeout", "estimate_grasp", "tare"});
+      e.AllowChildren({"position", "velocity", "force", "orientation", "gripper", "transition"});
     }
     SkillState s;
     s.name = e.String("id");
@@ -575,6 +593,9 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
     const std::string eg = e.String("estimate_grasp", "false");
     if (eg != "true" && eg != "false") e.Fail("@estimate_grasp", "must be true or false");
     s.estimate_grasp = eg == "true";
+    const std::string tare = e.String("tare", "false");
+    if (tare != "true" && tare != "false") e.Fail("@tare", "must be true or false");
+    s.tare = tare == "true";
     std::array<std::array<bool, 6>, 3> set{};
     for (const Element& o : e.Children("orientation")) {
       o.AllowAttributes({"quat_wxyz", "rpy_deg", "w_max"});
@@ -593,9 +614,24 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
       if (!(s.orientation_w_max > 0)) o.Fail("@w_max", "must be > 0 rad/s");
       s.has_orientation = true;
     }
+    for (const Element& g : e.Children("gripper")) {
+      g.AllowAttributes({"arm", "action", "part"});
+      GripperAction a;
+      const std::string arm = g.String("arm", "arm");
+      if (arm != "arm" && arm != "arm2") g.Fail("@arm", "must be arm or arm2");
+      if (arm == "arm2" && !two_arm) g.Fail("@arm", "arm2 needs a two-arm skill (<chain>s)");
+      a.arm = arm == "arm2" ? 1 : 0;
+      const std::string act = g.String("action");
+      if (act != "open" && act != "close") g.Fail("@action", "must be open or close");
+      a.close = act == "close";
+      a.part = g.String("part", "");
+      if (!a.close && !a.part.empty()) g.Fail("@part", "only a close names a part");
+      a.line = g.line();
+      s.grippers.push_back(a);
+    }
     for (const Element& o : e.Children()) {
       const std::string n = o.Name();
-      if (n == "transition" || n == "orientation") continue;
+      if (n == "transition" || n == "orientation" || n == "gripper") continue;
       if (s.has_orientation && (o.String("dir", "") == "rx" || o.String("dir", "") == "ry" ||
                                 o.String("dir", "") == "rz"))
         o.Fail("@dir", "the rotations are set by <orientation> in this state");
@@ -607,14 +643,19 @@ StateMachine ParseStateMachineSkill(const std::string& xml, const std::string& f
         o.Fail("@dir", std::string("output ") + kOutputNames[dir] + " is constrained twice");
       set[chain][dir] = true;
       if (n == "position") {
-        o.AllowAttributes({"dir", "value", "unit", "v_max", "chain"});
+        o.AllowAttributes({"dir", "value", "unit", "v_max", "a_max", "chain"});
         spec.kind = OutputSpec::Kind::kPosition;
         spec.value = o.Number("value") * UnitScale(o, Dim::kPosition, dir);
         spec.v_max = o.Number("v_max", 0.0);
+        spec.a_max = o.Number("a_max", 0.0);
+        if (spec.v_max < 0) o.Fail("@v_max", "must be >= 0");
+        if (spec.a_max < 0) o.Fail("@a_max", "must be >= 0");
       } else if (n == "velocity") {
-        o.AllowAttributes({"dir", "value", "unit", "learn", "chain"});
+        o.AllowAttributes({"dir", "value", "unit", "learn", "a_max", "chain"});
         spec.kind = OutputSpec::Kind::kVelocity;
         spec.value = o.Number("value") * UnitScale(o, Dim::kVelocity, dir);
+        spec.a_max = o.Number("a_max", 0.0);
+        if (spec.a_max < 0) o.Fail("@a_max", "must be >= 0");
         const std::string l = o.String("learn", "false");
         if (l != "true" && l != "false") o.Fail("@learn", "must be true or false");
         spec.learn = l == "true";

@@ -25,13 +25,14 @@ namespace fc {
 
 // A scalar condition on the measurements of one state, or a compound of conditions.
 struct Condition {
-  enum class Kind { kForce, kPosition, kTravel, kTime, kCounter, kConverged, kAll, kAny };
+  enum class Kind { kForce, kPosition, kTravel, kTime, kCounter, kConverged, kGripped, kAll, kAny };
   Kind kind = Kind::kForce;
   int chain = 0;               // kForce, kPosition, kTravel: the kinematic chain
   int output = 2;              // kForce, kPosition, kTravel: 0..5 = x y z rx ry rz
   bool greater = true;         // true: fires when value >= threshold; false: <=
   double threshold = 0.0;      // [N], [Nm], [m], [rad], [s] or a count
-  std::string name;            // kCounter: counter; kConverged: estimator
+  std::string name;            // kCounter: counter; kConverged: estimator; kGripped: arm id
+  int arm = 0;                 // kGripped: 0 = the skill's arm, 1 = arm2; greater: holding
   std::string chain_name;      // two-arm skills: the chain's id (for messages)
   std::vector<Condition> children;  // kAll, kAny
 
@@ -57,6 +58,7 @@ struct OutputSpec {
   double value = 0.0;          // kPosition [m|rad], kVelocity [m/s|rad/s], kForce [N|Nm]
   double M = 10.0, D = 200.0;  // kForce: impedance (3.30) [kg or kg m^2], [N s/m or N m s]
   double v_max = 0.0;          // 0: safe default of the output kind
+  double a_max = 0.0;          // kVelocity, kPosition: 0 = safe default of the output kind
   bool learn = false;          // kVelocity: learned search speed (thesis 4.3)
 };
 
@@ -82,8 +84,20 @@ struct ChainDecl {
   int line = 0;
 };
 
+// A gripper command a state gives when it is entered (thesis Fig. 3.14: release the nut,
+// grip it again). Close on `part`, or on nothing when it is empty.
+struct GripperAction {
+  int arm = 0;                           // 0 = the skill's arm, 1 = its arm2
+  bool close = false;
+  std::string part;
+  int line = 0;
+};
+
 struct SkillState {
   std::string name;                      // state id
+  std::vector<GripperAction> grippers;   // given on entry
+  bool tare = false;                     // bias the skill's sensors on entry (an estimated
+                                         // wrench is right near the pose it was tared at)
   std::string motionframe;               // f1 id
   std::string tool;                      // f2 id
   Isometry3 X_RF1 = Isometry3::Identity();  // motion frame in the robot base frame (at t = 0)
@@ -153,6 +167,8 @@ struct MonitorInput {
   const double* y = nullptr;             // outputs (nullptr: position conditions are false)
   double f_norm = 0.0;                   // magnitude of the measured contact force
   std::map<std::string, bool> converged; // estimator states
+  // Per arm (0 = arm, 1 = arm2): -1 fingers moving, 0 settled and holding nothing, 1 holding.
+  std::array<int, 2> gripper = {-1, -1};
 };
 
 struct TransitionCheck {

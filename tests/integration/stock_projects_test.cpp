@@ -421,5 +421,65 @@ TEST(EstopRedButtonTest, BothArmsBuildTheRedButtonAssemblyAndStoreIt) {
   EXPECT_LT(r.cycle_time_s, 30.0);
 }
 
+// Counts the steps of a run with this name.
+int StepCount(const RunResult& r, const std::string& name) {
+  int n = 0;
+  for (const StepRecord& s : r.steps) n += s.name == name;
+  return n;
+}
+
+const ThreadTruth* FinalThread(const RunResult& r, const std::string& name) {
+  for (const auto& [n, t] : r.final_threads)
+    if (n == name) return &t;
+  return nullptr;
+}
+
+TEST(ScrewNutTest, TheNutIsPickedPushedIntoPlaceAndScrewedTightWithEstimatedForces) {
+  // Thesis 3.3, Fig. 3.14: the nut pushed into its pick position from both sides, the right
+  // arm holding the button thread up, the left screwing half a turn per grip; no F/T sensor:
+  // both chains read forces estimated from the motor torques. The thread's helix, the seat
+  // and the lost grip of a tight nut are the simulator's; the test reads them as truth.
+  const Project p = LoadProject(kProjects + "screw-nut-yumi");
+  ASSERT_TRUE(p.station.spec.sensors.empty());  // no F/T sensor anywhere
+  RunOptions o;
+  o.seed = 1;
+  const RunResult r = RunProject(p, SimCell::Create(p.station), o);
+  ASSERT_TRUE(r.success) << r.outcome;
+  EXPECT_EQ(r.logged_sensor, "left_est");
+  // both pushes ran before the pick
+  EXPECT_EQ(StepCount(r, "movel push_plus_end"), 1);
+  EXPECT_EQ(StepCount(r, "movel push_minus_end"), 1);
+  const ThreadTruth* t = FinalThread(r, "button_thread");
+  ASSERT_NE(t, nullptr);
+  EXPECT_TRUE(t->engaged);
+  // 4.8 mm of 1.5 mm thread: 3.2 turns to the seat, a little more as the thread loads up
+  EXPECT_GT(t->turns, 3.1);
+  EXPECT_LT(t->turns, 3.8);
+  EXPECT_GT(t->clamp_force, 10.0);   // tight against the seat
+  EXPECT_GE(t->grip_slips, 1);       // the grip was lost on the tight nut
+  // half a turn per grip: eight grips for the four revolutions of Fig. 3.14's limit
+  EXPECT_EQ(StepCount(r, "screw"), 8);
+  EXPECT_EQ(StepCount(r, "regrip"), 8);
+  EXPECT_EQ(StepCount(r, "put-on"), 1);
+}
+
+TEST(ScrewNutTest, AMissedThreadIsRetriedFromAShiftedPosition) {
+  // The nut brought 1.8 mm off the thread's axis (it catches within 1.5 mm): the search ends
+  // on the bolt's end face short of the pilot, the arm backs off, shifts and tries again
+  // (thesis 3.3: "move the robot back, slightly modify the position, and try again").
+  Project p = LoadProject(kProjects + "screw-nut-yumi");
+  for (FrameSpec& f : p.station.spec.frames)
+    if (f.name == "nut_over_stem") f.X_AF.translation().x() += 0.0018;
+  RunOptions o;
+  o.seed = 1;
+  const RunResult r = RunProject(p, SimCell::Create(p.station), o);
+  ASSERT_TRUE(r.success) << r.outcome;
+  EXPECT_GE(StepCount(r, "back-off"), 1);
+  EXPECT_EQ(StepCount(r, "put-on"), StepCount(r, "back-off") + 1);
+  const ThreadTruth* t = FinalThread(r, "button_thread");
+  ASSERT_NE(t, nullptr);
+  EXPECT_GT(t->turns, 3.1);
+}
+
 }  // namespace
 }  // namespace fc

@@ -230,6 +230,82 @@ TEST(SkillMachineTest, TwoArmChainsIndexTheStackedOutputs) {
   EXPECT_NE(ErrorOf(Replace(xml, "<state id=\"up\">", "<state id=\"up\" frame=\"w\">")).find("@frame"), std::string::npos);
 }
 
+TEST(SkillMachineTest, GripperActionsTaresAndGrippedConditions) {
+  // Fig. 3.14's release and re-grip as states: a gripper command on entry, a condition on the
+  // fingers having settled (holding or not), a re-bias of the sensors, acceleration limits.
+  const std::string xml = R"(<skill version="1" name="regrip">
+  <frame id="w" xyz="0 0 0" rpy_deg="0 0 0"/>
+  <tool id="l" xyz="0 0 0.1" rpy_deg="0 0 0"/>
+  <tool id="r" xyz="0 0 0.1" rpy_deg="0 0 0"/>
+  <chain id="a" base="arm2" tool="l" tip="arm"/>
+  <chain id="b" frame="w" tool="r" tip="arm2"/>
+  <state id="release">
+    <gripper arm="arm" action="open"/>
+    <transition to="turn"><gripped arm="arm" holding="false"/></transition>
+  </state>
+  <state id="turn" tare="true">
+    <velocity chain="a" dir="rz" value="90" unit="deg/s" a_max="8"/>
+    <position chain="a" dir="z" value="2" unit="mm" v_max="0.01" a_max="0.2"/>
+    <transition to="grip"><travel chain="a" dir="rz" le="-180" unit="deg"/></transition>
+  </state>
+  <state id="grip">
+    <gripper arm="arm" action="close" part="nut"/>
+    <transition to="done"><gripped arm="arm" holding="true"/></transition>
+    <transition to="fail" reason="missed"><gripped arm="arm" holding="false"/></transition>
+  </state>
+</skill>)";
+  const StateMachine sm = ParseStateMachineSkill(xml, "regrip.xml");
+  ASSERT_EQ(sm.states.size(), 3u);
+  ASSERT_EQ(sm.states[0].grippers.size(), 1u);
+  EXPECT_FALSE(sm.states[0].grippers[0].close);
+  EXPECT_EQ(sm.states[0].grippers[0].arm, 0);
+  EXPECT_TRUE(sm.states[2].grippers[0].close);
+  EXPECT_EQ(sm.states[2].grippers[0].part, "nut");
+  EXPECT_FALSE(sm.states[0].tare);
+  EXPECT_TRUE(sm.states[1].tare);
+  EXPECT_DOUBLE_EQ(sm.ChainConstraint(1, 0, 5, 0.0).a_max, 8.0);
+  EXPECT_DOUBLE_EQ(sm.ChainConstraint(1, 0, 2, 0.0).a_max, 0.2);
+  EXPECT_DOUBLE_EQ(sm.ChainConstraint(1, 0, 2, 0.0).v_max, 0.01);
+  EXPECT_DOUBLE_EQ(sm.ChainConstraint(1, 0, 2, 0.0).y_ref, 0.002);
+  EXPECT_DOUBLE_EQ(sm.ChainConstraint(2, 0, 5, 0.0).a_max, 3.0);  // the default for holds
+  // the gripped condition follows the fingers: moving (-1), settled empty (0), holding (1)
+  StateMonitor m;
+  double F[12] = {}, y[12] = {};
+  m.Enter(0.0, y, 12);
+  MonitorInput in;
+  in.F_y = F;
+  in.y = y;
+  in.t = 0.1;
+  in.gripper = {-1, -1};
+  EXPECT_EQ(m.Check(sm, 0, in).result, TransitionCheck::Result::kStay);
+  in.gripper = {1, -1};
+  EXPECT_EQ(m.Check(sm, 0, in).result, TransitionCheck::Result::kStay);
+  in.gripper = {0, -1};
+  const TransitionCheck c = m.Check(sm, 0, in);
+  EXPECT_EQ(c.result, TransitionCheck::Result::kNext);
+  EXPECT_NE(c.reason.find("gripper arm settled empty"), std::string::npos) << c.reason;
+  m.Enter(0.2, y, 12);
+  in.gripper = {0, -1};
+  const TransitionCheck miss = m.Check(sm, 2, in);
+  EXPECT_EQ(miss.result, TransitionCheck::Result::kFail);
+  EXPECT_NE(miss.reason.find("missed"), std::string::npos) << miss.reason;
+  in.gripper = {1, -1};
+  EXPECT_EQ(m.Check(sm, 2, in).result, TransitionCheck::Result::kDone);
+  // bad input names the field
+  EXPECT_NE(ErrorOf(Replace(xml, "action=\"open\"", "action=\"squeeze\"")).find("@action"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "<gripper arm=\"arm\" action=\"open\"/>",
+                            "<gripper arm=\"arm\" action=\"open\" part=\"nut\"/>"))
+                .find("@part"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "holding=\"true\"", "holding=\"maybe\"")).find("@holding"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "tare=\"true\"", "tare=\"yes\"")).find("@tare"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(xml, "a_max=\"8\"", "a_max=\"-8\"")).find("@a_max"),
+            std::string::npos);
+}
+
 TEST(SkillMachineTest, LevelAndOrientationTargets) {
   const std::string xml = R"(<skill version="1" name="tilt" level="acceleration">
   <frame id="f1" xyz="0 0 0" rpy_deg="0 0 0"/>
