@@ -5,13 +5,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
+#include "backend/library/default_library.h"
+#include "backend/library/station_capabilities.h"
 #include "backend/service/report.h"
 #include "backend/skills/program.h"
 #include "backend/skills/skill_spec.h"
@@ -195,6 +201,154 @@ int ValidateCommand(const std::string& file) {
   return kExitBadInput;
 }
 
+
+// `forcecell library ...`: the skill library (backend/library).
+struct LibraryArgs {
+  std::string path;                 // --library; "" : the default library
+  std::string text, station, file, name, description, on_conflict = "fail";
+  std::vector<std::string> names, requires_;
+  int version = 0;
+  bool all_versions = false;
+};
+
+std::string Percent(const fc::SkillRecord& r) {
+  if (r.provenance.runs == 0) return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(0) << r.success_rate() * 100.0 << " %";
+  return s.str();
+}
+
+void PrintTable(const std::vector<fc::SkillRecord>& records) {
+  std::cout << std::left << std::setw(20) << "NAME" << std::setw(9) << "VERSION" << std::setw(6)
+            << "ARMS" << std::setw(22) << "SENSING" << std::setw(6) << "RUNS" << "SUCCESS\n";
+  for (const fc::SkillRecord& r : records)
+    std::cout << std::left << std::setw(20) << r.name << std::setw(9) << r.version << std::setw(6)
+              << r.requirements.arms << std::setw(22) << fc::JoinWords(r.requirements.force_sensing)
+              << std::setw(6) << r.provenance.runs << Percent(r) << "\n";
+}
+
+void PrintRecord(const fc::SkillRecord& r, const std::vector<int>& versions) {
+  const fc::DeviceRequirements& q = r.requirements;
+  std::cout << r.name << " version " << r.version << " (versions:";
+  for (int v : versions) std::cout << " " << v;
+  std::cout << ")\n  " << r.description << "\n"
+            << "  requires: robots " << (q.robot_kinds.empty() ? "any" : fc::JoinWords(q.robot_kinds))
+            << ", " << q.arms << (q.arms == 1 ? " arm" : " arms") << ", gripper "
+            << (q.grippers.empty() ? "none" : fc::JoinWords(q.grippers)) << ", force sensing "
+            << fc::JoinWords(q.force_sensing) << (q.fixture ? ", fixture" : "") << "\n"
+            << "  format: " << r.format << ", hash " << r.content_hash << "\n"
+            << "  provenance: " << (r.provenance.author.empty() ? "-" : r.provenance.author)
+            << ", created " << r.provenance.created << ", " << r.provenance.runs << " runs, "
+            << r.provenance.successes << " succeeded";
+  if (r.provenance.successes) std::cout << ", mean cycle time " << r.provenance.mean_cycle_time_s << " s";
+  if (!r.provenance.last_run.empty()) std::cout << ", last run " << r.provenance.last_run;
+  std::cout << "\n";
+  if (!r.parameters.empty()) std::cout << "  parameters:\n";
+  for (const fc::SkillParameter& p : r.parameters) {
+    std::cout << "    " << std::left << std::setw(20) << p.name << std::setw(8) << fc::ToString(p.type)
+              << p.default_value << (p.unit.empty() ? "" : " " + p.unit);
+    if (p.min || p.max)
+      std::cout << " [" << (p.min ? fc::FormatDouble(*p.min) : "") << ", "
+                << (p.max ? fc::FormatDouble(*p.max) : "") << "]";
+    std::cout << (p.expert ? " (expert)" : "") << (p.description.empty() ? "" : "  " + p.description)
+              << "\n";
+  }
+}
+
+// --requires KEY=VALUE: robots=yumi,irb140 arms=2 grippers=parallel sensing=ft_table fixture=yes
+fc::DeviceRequirements ParseRequires(const std::vector<std::string>& items) {
+  fc::DeviceRequirements q;
+  q.force_sensing = {"any"};
+  for (const std::string& item : items) {
+    const size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    std::replace(value.begin(), value.end(), ',', ' ');
+    if (key == "robots") q.robot_kinds = fc::SplitWords(value);
+    else if (key == "arms" && (value == "1" || value == "2")) q.arms = std::stoi(value);
+    else if (key == "grippers" || key == "gripper") q.grippers = fc::SplitWords(value);
+    else if (key == "sensing" || key == "force_sensing") q.force_sensing = fc::SplitWords(value);
+    else if (key == "fixture" && (value == "yes" || value == "no" || value == "true" || value == "false"))
+      q.fixture = value == "yes" || value == "true";
+    else
+      throw fc::InputError("command line", 0, "--requires", "\"" + item + "\": expected robots=A,B arms=1|2 "
+                           "grippers=parallel|vacuum|none sensing=ft_table|ft_wrist|estimated|any "
+                           "fixture=yes|no");
+  }
+  return q;
+}
+
+int LibraryCommand(CLI::App* sub, const LibraryArgs& a) {
+  const std::string name = sub->get_name();
+  fc::SkillLibrary lib = fc::OpenLibrary(a.path);
+  if (name == "list") {
+    PrintTable(lib.List(a.all_versions));
+    return kExitOk;
+  }
+  if (name == "search") {
+    std::vector<fc::SkillRecord> hits = a.text.empty() ? lib.List() : lib.SearchText(a.text);
+    if (!a.station.empty()) {
+      const fc::StationCapabilities caps = fc::LoadStationCapabilities(a.station);
+      std::cout << "station " << a.station << ": " << fc::Describe(caps) << "\n";
+      std::erase_if(hits, [&](const fc::SkillRecord& r) { return !fc::CanRun(caps, r.requirements); });
+    }
+    if (hits.empty()) {
+      std::cout << "no skills match\n";
+      return kExitOk;
+    }
+    PrintTable(hits);
+    return kExitOk;
+  }
+  if (name == "show") {
+    PrintRecord(lib.Show(a.name, a.version), lib.Versions(a.name));
+    return kExitOk;
+  }
+  if (name == "import") {
+    fc::ImportOptions o;
+    if (!fc::ParseConflictPolicy(a.on_conflict, &o.on_conflict))
+      throw fc::InputError("command line", 0, "--on-conflict", "expected fail, rename or overwrite");
+    const fc::ImportReport rep = lib.ImportFile(a.file, o);
+    for (const fc::ImportedSkill& s : rep.skills)
+      std::cout << "  " << s.name << " " << s.version_in << ": " << fc::ToString(s.action)
+                << (s.action == fc::ImportedSkill::Action::kRenamed ? " to version " + std::to_string(s.version) : "")
+                << "\n";
+    std::cout << "imported " << a.file << " into " << lib.path() << ": "
+              << rep.Count(fc::ImportedSkill::Action::kAdded) << " added, "
+              << rep.Count(fc::ImportedSkill::Action::kIdentical) << " identical, "
+              << rep.Count(fc::ImportedSkill::Action::kRenamed) << " renamed, "
+              << rep.Count(fc::ImportedSkill::Action::kOverwritten) << " overwritten\n";
+    return kExitOk;
+  }
+  if (name == "export") {
+    std::vector<fc::SkillSelector> sel;
+    for (const std::string& n : a.names) sel.push_back(fc::ParseSkillSelector(n));
+    const size_t n = lib.Select(sel).size();
+    lib.ExportFile(a.file, sel);
+    std::cout << "exported " << n << " skill record(s) to " << a.file << "\n";
+    return kExitOk;
+  }
+  if (name == "add") {
+    fc::SkillRecord r;
+    r.name = a.name;
+    r.description = a.description;
+    r.requirements = ParseRequires(a.requires_);
+    r.specification = fc::xmlio::ReadFile(a.file);
+    r.format = fc::DetectSpecificationFormat(r.specification);
+    if (r.format.empty())
+      throw fc::InputError(a.file, 0, "", "neither a <SkillSpecification> nor a <skill> file");
+    fc::ValidateSpecification(r.format, r.specification, a.file);  // errors name the skill file
+    const char* user = std::getenv("USER");
+    r.provenance.author = user ? user : "";
+    const std::vector<int> before = lib.Versions(a.name);
+    const int v = lib.Add(r);
+    std::cout << a.name << " version " << v
+              << (!before.empty() && v == before.back() ? " (unchanged: same content)" : " added")
+              << " to " << lib.path() << "\n";
+    return kExitOk;
+  }
+  return kExitBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -224,6 +378,35 @@ int main(int argc, char** argv) {
   CLI::App* validate = skill->add_subcommand("validate", "Check a SkillSpecification XML file and report every problem");
   validate->add_option("FILE", skill_file, "Skill XML file")->required();
 
+  LibraryArgs la;
+  CLI::App* library = app.add_subcommand("library", "The skill library (SQLite): list, search, show, import, export, add");
+  library->require_subcommand(1);
+  library->add_option("--library", la.path, "Library file (default: $XDG_DATA_HOME/forcecell/library.db)");
+  CLI::App* lib_list = library->add_subcommand("list", "Table of the skills (latest versions)");
+  lib_list->add_flag("--all", la.all_versions, "Every version");
+  CLI::App* lib_search = library->add_subcommand("search", "Full-text search over names, descriptions, parameters");
+  lib_search->add_option("TEXT", la.text, "FTS5 query (words, \"phrase\", prefix*, AND/OR/NOT)");
+  lib_search->add_option("--runnable-on", la.station, "Only skills this station.xml can run");
+  CLI::App* lib_show = library->add_subcommand("show", "One skill record");
+  lib_show->add_option("NAME", la.name, "Skill name")->required();
+  lib_show->add_option("--version", la.version, "Pinned version (default: latest)")->check(CLI::PositiveNumber);
+  CLI::App* lib_import = library->add_subcommand("import", "Import a .fclib or .xml bundle (one transaction)");
+  lib_import->add_option("FILE", la.file, "Library file")->required();
+  lib_import->add_option("--on-conflict", la.on_conflict, "fail | rename | overwrite")
+      ->check(CLI::IsMember({"fail", "rename", "overwrite"}));
+  CLI::App* lib_export = library->add_subcommand("export", "Export to FILE.fclib or FILE.xml");
+  lib_export->add_option("FILE", la.file, "Output file")->required();
+  lib_export->add_option("NAME", la.names, "Skills to export (NAME or NAME@VERSION; default all)");
+  CLI::App* lib_add = library->add_subcommand("add", "Add a skill file as a new version");
+  lib_add->add_option("SKILL", la.file, "Skill XML file")->required()->check(CLI::ExistingFile);
+  lib_add->add_option("--name", la.name, "Skill name")->required();
+  lib_add->add_option("--description", la.description, "Description")->required();
+  lib_add->add_option("--requires", la.requires_,
+                      "robots=yumi,irb140 arms=1|2 grippers=parallel,vacuum|none "
+                      "sensing=ft_table,ft_wrist,estimated|any fixture=yes|no");
+  for (CLI::App* s : {lib_list, lib_search, lib_show, lib_import, lib_export, lib_add})
+    s->add_option("--library", la.path, "Library file (default: $XDG_DATA_HOME/forcecell/library.db)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -233,6 +416,8 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return RunCommand(project, out, seed, trials, jobs, learn_path);
     if (validate->parsed()) return ValidateCommand(skill_file);
+    for (CLI::App* s : {lib_list, lib_search, lib_show, lib_import, lib_export, lib_add})
+      if (s->parsed()) return LibraryCommand(s, la);
   } catch (const fc::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

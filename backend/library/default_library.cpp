@@ -1,0 +1,41 @@
+#include "backend/library/default_library.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "station/errors.h"
+#include "station/station.h"
+
+namespace fc {
+
+namespace fs = std::filesystem;
+
+std::string DefaultLibraryPath() {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  if (xdg && *xdg && fs::path(xdg).is_absolute())
+    return (fs::path(xdg) / "forcecell" / "library.db").string();
+  const char* home = std::getenv("HOME");
+  if (!home || !*home)
+    throw InputError("", 0, "HOME", "neither XDG_DATA_HOME nor HOME is set: pass --library PATH");
+  return (fs::path(home) / ".local" / "share" / "forcecell" / "library.db").string();
+}
+
+std::string DefaultBundlePath() { return ResolvePath("resource:library/default.xml", ""); }
+
+SkillLibrary OpenLibrary(const std::string& requested) {
+  const std::string path = requested.empty() ? DefaultLibraryPath() : requested;
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty()) fs::create_directories(dir);
+  const bool is_new = !fs::exists(path);
+  if (!is_new) return SkillLibrary(path);
+  try {
+    SkillLibrary lib(path);
+    lib.ImportFile(DefaultBundlePath());
+    return lib;
+  } catch (...) {
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix);
+    throw;
+  }
+}
+
+}  // namespace fc

@@ -1,0 +1,84 @@
+// The shipped default library: every specification parses with the project's own skill
+// loaders (so the bundle cannot rot), it holds the thesis' skills, and a new library is
+// seeded from it on first use in the user's data folder.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+
+#include "backend/library/default_library.h"
+#include "backend/library/library_bundle.h"
+#include "backend/skills/skill_spec.h"
+#include "backend/skills/state_machine.h"
+#include "library_test_util.h"
+#include "station/errors.h"
+
+namespace fc {
+namespace {
+
+using testing::TempDir;
+
+TEST(DefaultLibrary, EverySpecificationLoadsWithTheSkillLoaders) {
+  const std::vector<SkillRecord> records = LoadBundle(testing::DefaultBundle());
+  std::set<std::string> names;
+  for (const SkillRecord& r : records) {
+    names.insert(r.name);
+    SCOPED_TRACE(r.name);
+    EXPECT_EQ(DetectSpecificationFormat(r.specification), r.format);
+    StateMachine sm;
+    if (r.format == kFormatForcecellSkill) {
+      sm = ParseStateMachineSkill(r.specification, r.name);
+    } else {
+      const SkillParseResult p = ParseSkillSpecString(r.specification, r.name);
+      ASSERT_TRUE(p.diagnostics.empty()) << p.diagnostics.front().ToString();
+      sm = GenerateStateMachine(*p.spec);
+    }
+    EXPECT_GE(sm.states.size(), 1u);
+    EXPECT_EQ(sm.two_arm(), r.requirements.arms == 2);
+    EXPECT_FALSE(r.description.empty());
+    EXPECT_FALSE(r.parameters.empty());
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"align_box", "box_in_fixture", "check_orientation",
+                                          "estimate_grasp", "guarded_motion", "lift_turn_store",
+                                          "peg_in_hole", "screw_nut", "shieldcan", "snapfit",
+                                          "snapfit_irb140"}));
+}
+
+TEST(DefaultLibrary, PathFollowsXdgDataHome) {
+  const char* old_xdg = std::getenv("XDG_DATA_HOME");
+  const std::string saved = old_xdg ? old_xdg : "";
+  setenv("XDG_DATA_HOME", "/data/u", 1);
+  EXPECT_EQ(DefaultLibraryPath(), "/data/u/forcecell/library.db");
+  setenv("XDG_DATA_HOME", "relative/ignored", 1);
+  setenv("HOME", "/home/u", 1);
+  EXPECT_EQ(DefaultLibraryPath(), "/home/u/.local/share/forcecell/library.db");
+  if (old_xdg) setenv("XDG_DATA_HOME", saved.c_str(), 1);
+  else unsetenv("XDG_DATA_HOME");
+}
+
+TEST(DefaultLibrary, SeededOnFirstUseOnly) {
+  TempDir dir;
+  const std::string path = dir / "data/forcecell/library.db";
+  const size_t shipped = LoadBundle(testing::DefaultBundle()).size();
+  {
+    SkillLibrary lib = OpenLibrary(path);
+    EXPECT_EQ(lib.CountRecords(), static_cast<int>(shipped));
+    lib.db().Exec("DELETE FROM skills WHERE name = 'snapfit'");
+  }
+  SkillLibrary again = OpenLibrary(path);  // exists: not seeded again
+  EXPECT_EQ(again.CountRecords(), static_cast<int>(shipped) - 1);
+}
+
+TEST(DefaultLibrary, ResolvedThroughTheResourceDir) {
+  TempDir dir;
+  setenv("FORCECELL_RESOURCE_DIR", dir.path().c_str(), 1);
+  EXPECT_EQ(DefaultBundlePath(), (dir.path() / "library/default.xml").string());
+  // No bundle there: opening a new library fails and leaves no half-made file behind.
+  EXPECT_THROW(OpenLibrary(dir / "lib.db"), InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "lib.db"));
+  unsetenv("FORCECELL_RESOURCE_DIR");
+}
+
+}  // namespace
+}  // namespace fc
