@@ -60,9 +60,12 @@ PoseUncertaintySpec ParseUncertainty(const Element& e) {
   const std::vector<Element> list = e.Children("uncertainty");
   if (list.size() > 1) list[1].Fail("", "only one <uncertainty> per body");
   for (const Element& x : list) {
-    x.AllowAttributes({"xyz", "rpy_deg"});
+    x.AllowAttributes({"xyz", "rpy_deg", "flip"});
     u.xyz = x.Vec3("xyz", Vector3::Zero());
     u.rpy = x.Vec3("rpy_deg", Vector3::Zero()) * (M_PI / 180.0);
+    const std::string flip = x.String("flip", "none");
+    if (flip != "none" && flip != "z") x.Fail("@flip", "must be none or z (turned 180 deg about z)");
+    u.flip_z = flip == "z";
     if ((u.xyz.array() < 0).any()) x.Fail("@xyz", "half-ranges must be >= 0");
     if ((u.rpy.array() < 0).any()) x.Fail("@rpy_deg", "half-ranges must be >= 0");
   }
@@ -373,7 +376,8 @@ std::string WriteStationSpec(const StationSpec& spec) {
     s << ">\n";
     shapes(p.shapes);
     s << "    <uncertainty xyz=\"" << FormatVector(p.uncertainty.xyz) << "\" rpy_deg=\""
-      << FormatVector(p.uncertainty.rpy * (180.0 / M_PI)) << "\"/>\n";
+      << FormatVector(p.uncertainty.rpy * (180.0 / M_PI)) << "\""
+      << (p.uncertainty.flip_z ? " flip=\"z\"" : "") << "/>\n";
     s << "  </part>\n";
   }
   for (const FrameSpec& f : spec.frames)

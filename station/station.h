@@ -66,7 +66,9 @@ struct SensorSpec {
 struct PoseUncertaintySpec {
   Vector3 xyz = Vector3::Zero();            // [m]
   Vector3 rpy = Vector3::Zero();            // [rad]
-  bool Any() const { return !xyz.isZero() || !rpy.isZero(); }
+  bool flip_z = false;                      // also turned 180 degrees about z, with p = 1/2
+                                            // (a symmetric part that fits either way round)
+  bool Any() const { return !xyz.isZero() || !rpy.isZero() || flip_z; }
 };
 
 // A compliant snap latch of a fixture: a small body on a spring-loaded slide joint (a

@@ -249,7 +249,10 @@ bool Run::TickAndLog() {
   result_.peak_contact_force = std::max(result_.peak_contact_force, f);
   result_.peak_true_contact_force = std::max(result_.peak_true_contact_force, s.true_contact_force);
   result_.samples.push_back(std::move(s));
-  if (progress_ && result_.samples.size() % 250 == 0) progress_(data_.time());
+  if (progress_ && result_.samples.size() % 250 == 0 && !progress_(data_.time())) {
+    Fail("cancelled");
+    return false;
+  }
   if (data_.time() > o_.max_time) {
     Fail("timeout: the program did not finish within " + std::to_string(o_.max_time) + " s");
     return false;
@@ -795,6 +798,9 @@ RunResult Run::Execute() {
       const Vector3 dr(u(part_rng) * part.uncertainty.rpy.x(), u(part_rng) * part.uncertainty.rpy.y(),
                        u(part_rng) * part.uncertainty.rpy.z());
       X = part.X_WP * XyzRpy(dp, dr);
+      // Either way round (drawn only for parts that may be: other draws stay as they were).
+      if (part.uncertainty.flip_z && u(part_rng) < 0.0)
+        X = X * Isometry3(Eigen::AngleAxisd(M_PI, Vector3::UnitZ()));
     }
     data_.SetPartPose(part.name, X);
     result_.initial_part_poses.emplace_back(part.name, X);

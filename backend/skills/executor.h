@@ -97,7 +97,9 @@ struct RunResult {
   std::vector<LearnedSearch> learned_searches;
 };
 
-using ProgressFn = std::function<void(double sim_time)>;
+// Called with the simulated time every simulated second; returning false cancels the run:
+// it ends as a failure with outcome "cancelled".
+using ProgressFn = std::function<bool(double sim_time)>;
 
 RunResult RunProject(const Project& project, const std::shared_ptr<const SimCell>& cell,
                      const RunOptions& options, const ProgressFn& progress = {});

@@ -481,5 +481,30 @@ TEST(ScrewNutTest, AMissedThreadIsRetriedFromAShiftedPosition) {
   EXPECT_GT(t->turns, 3.1);
 }
 
+TEST(CheckOrientationTest, TheSlideTellsWhichWayRoundTheCaseLies) {
+  // Thesis 3.3, Fig. 3.18: the case lies in its tray either way round (seeded, p = 1/2); the
+  // state the skill ends in must match the truth for every seed, and both ways must occur.
+  const Project p = LoadProject(kProjects + "check-orientation-yumi");
+  const auto cell = SimCell::Create(p.station);
+  int turned = 0, as_drawn = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    RunOptions o;
+    o.seed = seed;
+    const RunResult r = RunProject(p, cell, o);
+    ASSERT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
+    Isometry3 X0 = Isometry3::Identity();
+    for (const auto& [name, X] : r.initial_part_poses)
+      if (name == "yellow_case") X0 = X;
+    // the peg at (+15, +45) mm in the case: at the world's largest x and y unless turned
+    const Vector3 peg_W = X0 * Vector3(0.015, 0.045, 0.0);
+    const bool at_max = peg_W.y() > X0.translation().y();
+    (at_max ? as_drawn : turned)++;
+    EXPECT_EQ(StepCount(r, "peg-at-max"), at_max ? 1 : 0) << "seed " << seed;
+    EXPECT_EQ(StepCount(r, "peg-at-min"), at_max ? 0 : 1) << "seed " << seed;
+  }
+  EXPECT_GT(turned, 0);
+  EXPECT_GT(as_drawn, 0);
+}
+
 }  // namespace
 }  // namespace fc

@@ -138,7 +138,7 @@ TEST(SimThreadTest, BadThreadsNameFileLineAndField) {
   }
 }
 
-TEST(SimThreadTest, ThreadsAndEstimatedSensorsSurviveAWriteAndRead) {
+TEST(SimThreadTest, ThreadsEstimatedSensorsAndFlipsSurviveAWriteAndRead) {
   const StationModel a = ThreadStation(0.0, 0.001);
   StationSpec spec = a.spec;
   ForceEstimatorSpec x;
@@ -146,6 +146,7 @@ TEST(SimThreadTest, ThreadsAndEstimatedSensorsSurviveAWriteAndRead) {
   x.mount = "yumi/left";
   x.cutoff_hz = 7.0;
   spec.force_estimators.push_back(x);
+  spec.parts[1].uncertainty.flip_z = true;  // the nut may lie either way round
   const StationSpec b = ParseStationSpec(WriteStationSpec(spec), "w.xml", FC_SOURCE_DIR);
   ASSERT_EQ(b.threads.size(), 1u);
   const ThreadSpec& t = b.threads[0];
@@ -163,6 +164,8 @@ TEST(SimThreadTest, ThreadsAndEstimatedSensorsSurviveAWriteAndRead) {
   ASSERT_EQ(b.parts[0].shapes.size(), 3u);
   EXPECT_FALSE(b.parts[0].shapes[2].collide);
   EXPECT_TRUE(b.parts[0].shapes[0].collide);
+  EXPECT_TRUE(b.parts[1].uncertainty.flip_z);
+  EXPECT_FALSE(b.parts[0].uncertainty.flip_z);
 }
 
 }  // namespace
