@@ -94,7 +94,8 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
   StationSpec spec;
   spec.source_file = file_label;
   root.AllowAttributes({"version"});
-  root.AllowChildren({"material", "robot", "sensor", "fixture", "part", "frame", "tool", "thread"});
+  root.AllowChildren({"material", "robot", "sensor", "fixture", "part", "frame", "tool", "thread",
+                      "assembly"});
   const double version = root.Number("version");
   if (version != kStationFormatVersion)
     root.Fail("@version", "unsupported station format version " + xmlio::FormatNumber(version) +
@@ -287,6 +288,81 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     t.X_ET = e.Pose();
     t.line = e.line();
     spec.tools.push_back(t);
+  }
+  const std::vector<Element> assemblies = root.Children("assembly");
+  if (assemblies.size() > 1) assemblies[1].Fail("", "one <assembly> per station");
+  for (const Element& a : assemblies) {
+    a.AllowAttributes({"product"});
+    a.AllowChildren({"grasp", "operation"});
+    AssemblySpec& as = spec.assembly;
+    as.product = a.String("product");
+    as.line = a.line();
+    for (const Element& g : a.Children("grasp")) {
+      g.AllowAttributes({"part", "frame", "tool", "approach"});
+      AssemblyGraspSpec gs;
+      gs.part = g.String("part");
+      gs.frame = g.String("frame");
+      gs.tool = g.String("tool");
+      gs.approach = g.Number("approach", gs.approach);
+      if (!(gs.approach > 0)) g.Fail("@approach", "must be > 0 m");
+      for (const AssemblyGraspSpec& o : as.grasps)
+        if (o.part == gs.part) g.Fail("@part", "a second grasp for '" + gs.part + "'");
+      gs.line = g.line();
+      as.grasps.push_back(gs);
+    }
+    std::set<std::string> ids;
+    for (const Element& o : a.Children("operation")) {
+      o.AllowAttributes({"id", "result", "moved", "base", "after"});
+      o.AllowChildren({"relation", "skill", "retract"});
+      AssemblyOperationSpec op;
+      op.id = o.String("id");
+      if (!ids.insert(op.id).second) o.Fail("@id", "duplicate operation id '" + op.id + "'");
+      op.result = o.String("result", op.id);
+      op.moved = o.String("moved");
+      op.base = o.String("base");
+      std::istringstream after(o.String("after", ""));
+      for (std::string id; after >> id;) op.after.push_back(id);
+      op.line = o.line();
+      const std::vector<Element> rel = o.Children("relation");
+      if (rel.size() != 1) o.Fail("relation", "an operation needs exactly one <relation>");
+      rel[0].AllowAttributes({"frame", "target", "tolerance"});
+      op.part_frame = rel[0].String("frame");
+      op.target_frame = rel[0].String("target");
+      op.tolerance = rel[0].Number("tolerance", op.tolerance);
+      if (!(op.tolerance > 0)) rel[0].Fail("@tolerance", "must be > 0 m");
+      const std::vector<Element> sk = o.Children("skill");
+      if (sk.size() > 1) sk[1].Fail("", "one <skill> per operation");
+      for (const Element& k : sk) {
+        k.AllowAttributes({"name", "version", "sensor", "start", "start_offset"});
+        k.AllowChildren({"bind"});
+        op.skill = k.String("name");
+        op.skill_version = static_cast<int>(k.Number("version", 0));
+        if (op.skill_version < 0) k.Fail("@version", "must be >= 0 (0: the latest)");
+        op.sensor = k.String("sensor");
+        op.start = k.String("start", "");
+        op.start_offset = k.Vec3("start_offset", op.start_offset);
+        for (const Element& b : k.Children("bind")) {
+          b.AllowAttributes({"frame", "tool", "to", "part_frame"});
+          AssemblyBindSpec bs;
+          bs.frame = b.String("frame", "");
+          bs.tool = b.String("tool", "");
+          if (bs.frame.empty() == bs.tool.empty()) b.Fail("", "bind needs exactly one of frame= or tool=");
+          bs.to = b.String("to", "");
+          bs.part_frame = b.String("part_frame", "");
+          if (bs.to.empty() == bs.part_frame.empty())
+            b.Fail("", "bind needs exactly one of to= or part_frame=");
+          if (!bs.part_frame.empty() && bs.tool.empty())
+            b.Fail("@part_frame", "only a tool binds to a frame on the held part");
+          bs.line = b.line();
+          op.binds.push_back(bs);
+        }
+      }
+      for (const Element& r : o.Children("retract")) {
+        r.AllowAttributes({"frame"});
+        op.retract = r.String("frame");
+      }
+      as.operations.push_back(op);
+    }
   }
   return spec;
 }
@@ -594,6 +670,55 @@ StationModel CompileStation(StationSpec spec) {
       throw InputError(file, t.line, "tool[" + t.name + "]/@arm", "unknown arm '" + t.arm + "'");
   }
   for (const FrameSpec& f : model.spec.frames) model.NominalFramePose(f.name);  // validates
+  // The assembly graph's references (the skills are looked up when a program is generated).
+  const AssemblySpec& as = model.spec.assembly;
+  auto need_frame = [&](const std::string& frame, int line, const std::string& field) {
+    if (model.FindFrame(frame) == nullptr)
+      throw InputError(file, line, field, "no frame named '" + frame + "'");
+  };
+  for (const AssemblyGraspSpec& g : as.grasps) {
+    const std::string f = "assembly/grasp[" + g.part + "]";
+    if (!model.FindPart(g.part)) throw InputError(file, g.line, f + "/@part", "no part named '" + g.part + "'");
+    need_frame(g.frame, g.line, f + "/@frame");
+    if (model.FindFrame(g.frame)->attached_to != g.part)
+      throw InputError(file, g.line, f + "/@frame", "'" + g.frame + "' is not attached to " + g.part);
+    if (!model.FindTool(g.tool)) throw InputError(file, g.line, f + "/@tool", "no tool named '" + g.tool + "'");
+  }
+  std::set<std::string> results;
+  for (const AssemblyOperationSpec& op : as.operations) results.insert(op.result);
+  for (const AssemblyOperationSpec& op : as.operations) {
+    const std::string f = "assembly/operation[" + op.id + "]";
+    if (!model.FindPart(op.moved))
+      throw InputError(file, op.line, f + "/@moved", "no part named '" + op.moved + "'");
+    if (!model.FindFixture(op.base) && !model.FindPart(op.base) && !results.count(op.base) &&
+        op.base != "world")
+      throw InputError(file, op.line, f + "/@base",
+                       "'" + op.base + "' is no fixture, part or operation result");
+    need_frame(op.part_frame, op.line, f + "/relation/@frame");
+    if (model.FindFrame(op.part_frame)->attached_to != op.moved)
+      throw InputError(file, op.line, f + "/relation/@frame",
+                       "'" + op.part_frame + "' is not attached to the moved part " + op.moved);
+    need_frame(op.target_frame, op.line, f + "/relation/@target");
+    if (!op.start.empty()) need_frame(op.start, op.line, f + "/skill/@start");
+    if (!op.retract.empty()) need_frame(op.retract, op.line, f + "/retract/@frame");
+    if (!op.skill.empty() && !model.FindSensor(op.sensor) && !model.FindForceEstimator(op.sensor))
+      throw InputError(file, op.line, f + "/skill/@sensor", "no sensor named '" + op.sensor + "'");
+    for (const AssemblyBindSpec& b : op.binds) {
+      if (!b.frame.empty()) need_frame(b.to, b.line, f + "/skill/bind/@to");
+      else if (!b.to.empty() && !model.FindTool(b.to))
+        throw InputError(file, b.line, f + "/skill/bind/@to", "no tool named '" + b.to + "'");
+      else if (!b.part_frame.empty()) {
+        need_frame(b.part_frame, b.line, f + "/skill/bind/@part_frame");
+        if (model.FindFrame(b.part_frame)->attached_to != op.moved)
+          throw InputError(file, b.line, f + "/skill/bind/@part_frame",
+                           "'" + b.part_frame + "' is not attached to the moved part " + op.moved);
+      }
+    }
+    bool grasped = false;
+    for (const AssemblyGraspSpec& g : as.grasps) grasped |= g.part == op.moved;
+    if (!grasped)
+      throw InputError(file, op.line, f + "/@moved", "no <grasp> says how to hold " + op.moved);
+  }
   return model;
 }
 

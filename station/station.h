@@ -171,6 +171,52 @@ struct ToolSpec {
   int line = 0;
 };
 
+// The high-level task (thesis 6.2): an assembly graph, a partially ordered tree whose leaves
+// are parts, whose inner nodes are the subassemblies the operations make and whose root is
+// the product. Each operation puts one part (moved) onto a base (a fixture, a part, or the
+// result of an earlier operation) so that two frames coincide (the relation), and names the
+// sensor skill that does it, with its bindings; how each part is grasped is given per part.
+struct AssemblyGraspSpec {
+  std::string part;
+  std::string frame;                        // the TCP's pose on the part when gripping
+  std::string tool;                         // the gripper's TCP (a station tool)
+  double approach = 0.05;                   // [m] above the grasp, along -z of the frame
+  int line = 0;
+};
+
+struct AssemblyBindSpec {
+  std::string frame, tool;                  // the skill's frame or tool id (one of them)
+  std::string to;                           // a station frame (frame) or tool (tool)
+  std::string part_frame;                   // tool only: a frame on the held part instead
+  int line = 0;
+};
+
+struct AssemblyOperationSpec {
+  std::string id;
+  std::string result;                       // the subassembly it makes ("" : the id)
+  std::string moved;                        // the part the robot brings
+  std::string base;                         // fixture, part or an earlier result
+  std::vector<std::string> after;           // explicit order: operations done before
+  std::string part_frame, target_frame;     // the relation: these frames coincide
+  double tolerance = 0.001;                 // [m] of the relation, checked after a run
+  std::string skill;                        // library skill name ("" : the user must choose)
+  int skill_version = 0;                    // 0: the latest
+  std::string sensor;
+  std::string start;                        // frame where the skill starts ("" : computed)
+  Vector3 start_offset = Vector3(0.0, 0.0, 0.01);  // computed start: target shifted, [m]
+  std::string retract;                      // frame to retract to ("" : computed)
+  std::vector<AssemblyBindSpec> binds;
+  int line = 0;
+};
+
+struct AssemblySpec {
+  std::string product;
+  std::vector<AssemblyGraspSpec> grasps;
+  std::vector<AssemblyOperationSpec> operations;
+  int line = 0;
+  bool Empty() const { return operations.empty(); }
+};
+
 struct StationSpec {
   std::string source_file;
   int version = kStationFormatVersion;
@@ -183,6 +229,7 @@ struct StationSpec {
   std::vector<ToolSpec> tools;
   std::vector<ThreadSpec> threads;
   std::vector<ForceEstimatorSpec> force_estimators;   // <sensor type="estimated">
+  AssemblySpec assembly;                              // <assembly>, may be empty
 };
 
 // Parses station.xml. Unknown elements or attributes, missing fields, bad numbers,

@@ -50,4 +50,20 @@
 
   <!-- the gripper TCP of YuMi's left arm (between the finger pads) -->
   <tool name="gripper_left" robot="yumi" arm="left" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
+
+  <!-- The task at the high level (thesis 6.2): the box put into the fixture's corner. `forcecell
+       plan` turns it into a program (project.xml here is the hand-written equivalent): pick
+       the box from its tray by position, start the skill 6 mm beyond the corner in x and y
+       and 8 mm above it, the library's box_in_fixture skill, release, retract. -->
+  <assembly product="box_in_fixture">
+    <grasp part="gray_box" frame="box_grasp" tool="gripper_left" approach="0.06"/>
+    <operation id="box_into_fixture" moved="gray_box" base="corner_fixture">
+      <relation frame="box_corner" target="fixture_corner" tolerance="0.0005"/>
+      <skill name="box_in_fixture" sensor="table_ft" start_offset="-0.006 0.006 0.008">
+        <bind frame="f1" to="fixture_corner"/>
+        <bind tool="tool1" to="gripper_left"/>
+      </skill>
+      <retract frame="fixture_retract"/>
+    </operation>
+  </assembly>
 </station>

@@ -68,6 +68,8 @@
   <!-- the switch seated: centred between the lips, against the far end, on the slot floor -->
   <frame name="slot_seat" attached_to="bottom_box" xyz="0 0.0005 0.024" rpy_deg="0 0 0"/>
   <frame name="switch_centre" attached_to="switch" xyz="0 0 0" rpy_deg="0 0 0"/>
+  <!-- the switch's leading (+y) bottom edge: where the skill's tool is -->
+  <frame name="switch_tip_frame" attached_to="switch" xyz="0 0.015 -0.01" rpy_deg="0 0 0"/>
   <!-- grasp: fingertips 5 mm below the top of the switch, TCP 17.5 mm above it -->
   <frame name="switch_grasp" attached_to="switch" xyz="0 0 0.0275" rpy_deg="180 0 0"/>
   <frame name="switch_above" attached_to="switch" xyz="0 0 0.0775" rpy_deg="180 0 0"/>
@@ -81,4 +83,20 @@
   <tool name="gripper_left" robot="yumi" arm="left" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
   <!-- f2: the switch's leading end, bottom edge, centred in x, axes of the switch -->
   <tool name="switch_tip" robot="yumi" arm="left" xyz="0 -0.015 0.1507" rpy_deg="180 0 0"/>
+
+  <!-- The task at the high level (thesis 6.2): the switch into the box's slot. `forcecell plan`
+       turns it into a program (project.xml here is the hand-written equivalent): pick the
+       switch by position, go to the tilted start, the library's snapfit skill with its tool at
+       the switch's leading edge (computed from the grasp), release, retract. -->
+  <assembly product="switch_in_box">
+    <grasp part="switch" frame="switch_grasp" tool="gripper_left" approach="0.05"/>
+    <operation id="snapfit" moved="switch" base="bottom_box">
+      <relation frame="switch_centre" target="slot_seat" tolerance="0.001"/>
+      <skill name="snapfit" sensor="table_ft" start="switch_approach">
+        <bind frame="f1" to="slot_f1"/>
+        <bind tool="tip" part_frame="switch_tip_frame"/>
+      </skill>
+      <retract frame="retract"/>
+    </operation>
+  </assembly>
 </station>

@@ -1,0 +1,292 @@
+#include "backend/library/assembly_planner.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "backend/library/station_capabilities.h"
+#include "backend/skills/skill_spec.h"
+#include "backend/skills/state_machine.h"
+#include "station/errors.h"
+#include "station/xml_util.h"
+
+namespace fc {
+namespace {
+
+namespace fs = std::filesystem;
+using xmlio::FormatNumber;
+using xmlio::FormatPoseAttributes;
+
+std::string Field(const AssemblyOperationSpec& op) { return "assembly/operation[" + op.id + "]"; }
+
+// Operations in an order that respects the partial order: an operation comes after the ones
+// named in its `after`, after the one whose result is its base, and after the one that moved
+// its base part; among the ready ones, document order.
+std::vector<const AssemblyOperationSpec*> Order(const StationSpec& s) {
+  const std::vector<AssemblyOperationSpec>& ops = s.assembly.operations;
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < ops.size(); ++i) index[ops[i].id] = static_cast<int>(i);
+  std::vector<std::set<int>> before(ops.size());
+  for (size_t i = 0; i < ops.size(); ++i) {
+    for (const std::string& a : ops[i].after) {
+      const auto it = index.find(a);
+      if (it == index.end())
+        throw InputError(s.source_file, ops[i].line, Field(ops[i]) + "/@after",
+                         "no operation named '" + a + "'");
+      before[i].insert(it->second);
+    }
+    for (size_t j = 0; j < ops.size(); ++j)
+      if (j != i && (ops[j].result == ops[i].base || ops[j].moved == ops[i].base))
+        before[i].insert(static_cast<int>(j));
+  }
+  std::vector<const AssemblyOperationSpec*> order;
+  std::vector<bool> done(ops.size(), false);
+  while (order.size() < ops.size()) {
+    bool progress = false;
+    for (size_t i = 0; i < ops.size(); ++i) {
+      if (done[i]) continue;
+      bool ready = true;
+      for (int j : before[i]) ready &= done[j];
+      if (!ready) continue;
+      done[i] = true;
+      order.push_back(&ops[i]);
+      progress = true;
+      break;
+    }
+    if (!progress) {
+      for (size_t i = 0; i < ops.size(); ++i)
+        if (!done[i])
+          throw InputError(s.source_file, ops[i].line, Field(ops[i]),
+                           "the operations' order has a cycle through '" + ops[i].id + "'");
+    }
+  }
+  return order;
+}
+
+// The skill's frame and tool ids, as its states and chains use them.
+void SkillIds(const StateMachine& sm, std::set<std::string>* frames, std::set<std::string>* tools) {
+  for (const SkillState& st : sm.states) {
+    if (!st.motionframe.empty()) frames->insert(st.motionframe);
+    if (!st.tool.empty()) tools->insert(st.tool);
+  }
+}
+
+StateMachine ParseRecord(const SkillRecord& r) {
+  const std::string label = "library skill " + r.name + "@" + std::to_string(r.version);
+  if (r.format == kFormatForcecellSkill) return ParseStateMachineSkill(r.specification, label);
+  SkillParseResult p = ParseSkillSpecString(r.specification, label);
+  if (!p.spec) throw InputError(label, 0, "specification", "does not parse");
+  return GenerateStateMachine(*p.spec);
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+void WriteAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw InputError(tmp.string(), 0, "", "cannot write");
+    f << text;
+    if (!f) throw InputError(tmp.string(), 0, "", "write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+AssemblyPlan PlanAssembly(const StationModel& model, SkillLibrary& library, const std::string& name) {
+  const StationSpec& in = model.spec;
+  const std::string& file = in.source_file;
+  if (in.assembly.Empty())
+    throw InputError(file, in.assembly.line, "assembly", "the station has no assembly operations");
+  AssemblyPlan plan;
+  plan.name = name;
+  plan.station = in;
+  plan.station.assembly = AssemblySpec();  // the generated project runs its program
+  const StationCapabilities caps = DeriveCapabilities(in);
+  std::set<std::string> moved_parts;
+  std::map<std::string, std::string> skill_file_of;  // "name@version" -> file
+  std::ostringstream program, success;
+
+  auto add_frame = [&](const std::string& frame, const std::string& attached, const Isometry3& X) {
+    FrameSpec f;
+    f.name = frame;
+    f.attached_to = attached;
+    f.X_AF = X;
+    plan.station.frames.push_back(f);
+  };
+  auto translate = [](double x, double y, double z) {
+    Isometry3 X = Isometry3::Identity();
+    X.translation() = Vector3(x, y, z);
+    return X;
+  };
+
+  for (const AssemblyOperationSpec* opp : Order(in)) {
+    const AssemblyOperationSpec& op = *opp;
+    const std::string f = Field(op);
+    plan.order.push_back(op.id);
+    // A target on a part an earlier operation moved would need that part's assembled pose.
+    const FrameSpec* target = model.FindFrame(op.target_frame);
+    for (const FrameSpec* t = target; t != nullptr; t = model.FindFrame(t->attached_to))
+      if (moved_parts.count(t->attached_to))
+        throw InputError(file, op.line, f + "/relation/@target",
+                         "'" + op.target_frame + "' is on " + t->attached_to +
+                             ", which an earlier operation moved: relations to moved parts are "
+                             "not supported yet (attach the target to the fixture)");
+    const AssemblyGraspSpec* grasp = nullptr;
+    for (const AssemblyGraspSpec& g : in.assembly.grasps)
+      if (g.part == op.moved) grasp = &g;
+    const ToolSpec& tool = *model.FindTool(grasp->tool);
+    const std::string arm = tool.robot + "/" + tool.arm;
+    const FrameSpec& grasp_frame = *model.FindFrame(grasp->frame);
+    const FrameSpec& part_frame = *model.FindFrame(op.part_frame);
+
+    // The skill: from the library, and runnable here.
+    if (op.skill.empty()) {
+      std::vector<std::string> names;
+      for (const SkillRecord& r : library.RunnableOn(caps)) names.push_back(r.name);
+      throw InputError(file, op.line, f + "/skill",
+                       "choose the sensor skill for this mating; skills this station (" +
+                           Describe(caps) + ") can run: " +
+                           (names.empty() ? std::string("none") : Join(names)));
+    }
+    const std::optional<SkillRecord> rec = library.Find(op.skill, op.skill_version);
+    if (!rec)
+      throw InputError(file, op.line, f + "/skill/@name",
+                       "no skill '" + op.skill + "'" +
+                           (op.skill_version ? " version " + std::to_string(op.skill_version) : "") +
+                           " in the library " + library.path());
+    if (!CanRun(caps, rec->requirements))
+      throw InputError(file, op.line, f + "/skill/@name",
+                       "skill '" + op.skill + "' needs what this station lacks: " +
+                           Join(UnmetRequirements(caps, rec->requirements)));
+    const StateMachine sm = ParseRecord(*rec);
+    if (sm.two_arm())
+      throw InputError(file, op.line, f + "/skill/@name",
+                       "'" + op.skill + "' is a two-arm skill: not supported in assembly operations yet");
+    const std::string key = rec->name + "@" + std::to_string(rec->version);
+    if (!skill_file_of.count(key)) {
+      const std::string sf = rec->name + (rec->version > 1 ? "_v" + std::to_string(rec->version) : "") + ".xml";
+      skill_file_of[key] = sf;
+      plan.skill_files.emplace_back(sf, rec->specification);
+      plan.skills.emplace_back(rec->name, rec->version);
+    }
+
+    // Bindings: explicit ones, else the skill's only frame to the relation's target and its
+    // only tool to the relation's frame on the held part.
+    std::set<std::string> frame_ids, tool_ids;
+    SkillIds(sm, &frame_ids, &tool_ids);
+    std::vector<AssemblyBindSpec> binds = op.binds;
+    if (binds.empty()) {
+      if (frame_ids.size() != 1 || tool_ids.size() != 1)
+        throw InputError(file, op.line, f + "/skill/bind",
+                         "skill '" + op.skill + "' has frames {" +
+                             Join({frame_ids.begin(), frame_ids.end()}) + "} and tools {" +
+                             Join({tool_ids.begin(), tool_ids.end()}) + "}: bind them");
+      AssemblyBindSpec bf, bt;
+      bf.frame = *frame_ids.begin();
+      bf.to = op.target_frame;
+      bt.tool = *tool_ids.begin();
+      bt.part_frame = op.part_frame;
+      binds = {bf, bt};
+    }
+    std::ostringstream bind_xml;
+    for (const AssemblyBindSpec& b : binds) {
+      if (!b.frame.empty()) {
+        if (!frame_ids.count(b.frame))
+          throw InputError(file, b.line ? b.line : op.line, f + "/skill/bind/@frame",
+                           "skill '" + op.skill + "' has no frame '" + b.frame + "'");
+        bind_xml << "      <bind frame=\"" << b.frame << "\" to=\"" << b.to << "\"/>\n";
+        continue;
+      }
+      if (!tool_ids.count(b.tool))
+        throw InputError(file, b.line ? b.line : op.line, f + "/skill/bind/@tool",
+                         "skill '" + op.skill + "' has no tool '" + b.tool + "'");
+      std::string to = b.to;
+      if (!b.part_frame.empty()) {
+        // A tool at a frame on the held part: flange -> TCP -> (grasp)^-1 -> the part frame
+        // (thesis 6.4: the tool transformation from the station).
+        const FrameSpec& pf = *model.FindFrame(b.part_frame);
+        ToolSpec t = tool;
+        t.name = "gen_" + op.id + "_" + b.tool;
+        t.X_ET = tool.X_ET * grasp_frame.X_AF.inverse() * pf.X_AF;
+        t.line = 0;
+        plan.station.tools.push_back(t);
+        to = t.name;
+      }
+      bind_xml << "      <bind tool=\"" << b.tool << "\" to=\"" << to << "\"/>\n";
+    }
+
+    // Generated frames: above the grasp, the skill's start (the part's frame at the target,
+    // shifted by start_offset in the target's axes) and above it, the retract.
+    const std::string above = "gen_" + op.id + "_above_" + op.moved;
+    add_frame(above, grasp->frame, translate(0, 0, -grasp->approach));
+    std::string start = op.start;
+    if (start.empty()) {
+      start = "gen_" + op.id + "_start";
+      const Vector3& o = op.start_offset;
+      add_frame(start, op.target_frame,
+                translate(o.x(), o.y(), o.z()) * part_frame.X_AF.inverse() * grasp_frame.X_AF);
+    }
+    const std::string start_above = "gen_" + op.id + "_start_above";
+    add_frame(start_above, start, translate(0, 0, -0.04));
+    std::string retract = op.retract;
+    if (retract.empty()) {
+      retract = "gen_" + op.id + "_retract";
+      add_frame(retract, start, translate(0, 0, -0.06));
+    }
+
+    const std::string a = "arm=\"" + arm + "\"", t = "tool=\"" + grasp->tool + "\"";
+    program << "    <!-- " << op.id << ": " << op.moved << " onto " << op.base << " ("
+            << op.part_frame << " = " << op.target_frame << ") -->\n"
+            << "    <movej " << a << " target=\"" << above << "\" " << t << " speed=\"0.5\"/>\n"
+            << "    <movel " << a << " target=\"" << grasp->frame << "\" " << t << " speed=\"0.1\"/>\n"
+            << "    <grip " << a << " part=\"" << op.moved << "\"/>\n"
+            << "    <movel " << a << " target=\"" << above << "\" " << t << " speed=\"0.15\"/>\n"
+            << "    <movel " << a << " target=\"" << start_above << "\" " << t << " speed=\"0.3\"/>\n"
+            << "    <movel " << a << " target=\"" << start << "\" " << t << " speed=\"0.1\"/>\n"
+            << "    <skill " << a << " file=\"skills/" << skill_file_of[key] << "\" sensor=\""
+            << op.sensor << "\">\n"
+            << bind_xml.str() << "    </skill>\n"
+            << "    <release " << a << "/>\n"
+            << "    <movel " << a << " target=\"" << retract << "\" " << t << " speed=\"0.1\"/>\n";
+    success << "    <pose part_frame=\"" << op.part_frame << "\" target_frame=\"" << op.target_frame
+            << "\" tolerance=\"" << FormatNumber(op.tolerance) << "\"/>\n";
+    plan.steps.push_back(op.id + ": pick " + op.moved + " (position), move to " + start +
+                         " (position), " + rec->name + " v" + std::to_string(rec->version) +
+                         " (sensor skill, " + op.sensor + "), release, retract (position)");
+    moved_parts.insert(op.moved);
+  }
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\"?>\n"
+    << "<!-- Generated by forcecell plan from the assembly graph of " << file << " -->\n"
+    << "<project version=\"1\" name=\"" << name << "\">\n"
+    << "  <description>Generated from the assembly graph of the station (product "
+    << in.assembly.product << "): " << Join(plan.order) << ".</description>\n"
+    << "  <station file=\"station.xml\"/>\n  <program>\n"
+    << program.str() << "  </program>\n  <success>\n"
+    << success.str() << "  </success>\n</project>\n";
+  plan.project_xml = x.str();
+  return plan;
+}
+
+std::string WriteAssemblyPlan(const AssemblyPlan& plan, const std::string& dir) {
+  const fs::path d(dir);
+  fs::create_directories(d / "skills");
+  WriteAtomically(d / "station.xml", "<?xml version=\"1.0\"?>\n" + WriteStationSpec(plan.station));
+  for (const auto& [file, text] : plan.skill_files) WriteAtomically(d / "skills" / file, text);
+  WriteAtomically(d / "project.xml", plan.project_xml);
+  std::string seq;
+  for (size_t i = 0; i < plan.steps.size(); ++i)
+    seq += std::to_string(i + 1) + ". " + plan.steps[i] + "\n";
+  WriteAtomically(d / "sequence.txt", seq);
+  return d.string();
+}
+
+}  // namespace fc
