@@ -21,17 +21,25 @@ fc_module(fc_sim sim PUBLIC fc_station fc_control mujoco::mujoco)
 fc_module(fc_skills skills PUBLIC fc_control fc_estimation fc_sim tinyxml2::tinyxml2)
 find_package(SQLite3 REQUIRED)
 fc_module(fc_library library PUBLIC fc_skills SQLite::SQLite3)
-fc_module(fc_service service PUBLIC fc_skills nlohmann_json::nlohmann_json PRIVATE Qt6::Gui)
+fc_module(fc_codegen codegen PUBLIC fc_skills tinyxml2::tinyxml2)
+# The service's HTTP API (QtHttpServer, only here) with its OpenAPI document embedded: the
+# generated header is rewritten when openapi.json changes (a configure dependency).
+find_package(Qt6 REQUIRED COMPONENTS HttpServer)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/openapi.json)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/service/openapi.json FC_OPENAPI_JSON)
+configure_file(service/openapi.h.in ${PROJECT_BINARY_DIR}/generated/forcecell/service_openapi.h @ONLY)
+fc_module(fc_service service PUBLIC fc_skills fc_library nlohmann_json::nlohmann_json
+          PRIVATE Qt6::Gui Qt6::HttpServer)
 
 file(GLOB FC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 if(FC_CLI_SOURCES)
   add_executable(forcecell ${FC_CLI_SOURCES})
   fc_target_defaults(forcecell)
-  target_link_libraries(forcecell PRIVATE fc_service fc_library CLI11::CLI11)
+  target_link_libraries(forcecell PRIVATE fc_service fc_library fc_codegen CLI11::CLI11)
 endif()
 
 # STYLE.md 5: the core must not link Qt. Checked at configure time.
-foreach(core fc_station fc_control fc_estimation fc_sim fc_skills fc_library)
+foreach(core fc_station fc_control fc_estimation fc_sim fc_skills fc_library fc_codegen)
   get_target_property(libs ${core} LINK_LIBRARIES)
   get_target_property(ilibs ${core} INTERFACE_LINK_LIBRARIES)
   foreach(l IN LISTS libs ilibs)

@@ -12,13 +12,18 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
+#include "backend/codegen/generate.h"
 #include "backend/library/default_library.h"
 #include "backend/library/station_capabilities.h"
-#include "backend/service/report.h"
+#include "backend/service/http_client.h"
+#include "backend/service/jobs.h"
+#include "backend/service/run_job.h"
+#include "backend/service/server.h"
 #include "backend/skills/program.h"
 #include "backend/skills/skill_spec.h"
 #include "backend/skills/state_machine.h"
@@ -52,131 +57,112 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-// Learned search speeds persisted in a file (thesis 4.3): loaded when it exists.
-fc::SearchLearning LoadLearning(const std::string& path) {
-  if (path.empty() || !fs::exists(path)) return fc::SearchLearning();
-  return fc::SearchLearning::Load(path);
-}
-
-// Writes the learned searches, creating the file's folder when needed.
-void SaveLearning(const fc::SearchLearning& learning, const std::string& path) {
-  const fs::path dir = fs::path(path).parent_path();
-  if (!dir.empty()) fs::create_directories(dir);
-  learning.Save(path);
-}
-
-// Trials one after the other with learning: the first run searches at the nominal speeds,
-// later runs fast where no contact is expected. Writes learning.png (thesis Fig. 4.3).
-bool ReportLearning(const fc::Project& project, const std::shared_ptr<const fc::SimCell>& cell,
-                    const std::vector<fc::RunResult>& runs, fc::SearchLearning* learning,
-                    const std::string& out) {
-  int first_fast = -1;
-  for (size_t i = 0; i < runs.size() && first_fast < 0; ++i)
-    for (const auto& l : runs[i].learned_searches)
-      if (l.fast) first_fast = static_cast<int>(i);
-  if (first_fast < 0) {
-    std::cout << "learning: no run searched fast yet (each search needs "
-              << fc::SearchScheduleParams().min_executions << " recorded contacts)\n";
-    return false;
-  }
-  // The first trial again, now with what was learned: the same seed, so the same part poses.
-  const fc::RunResult& before = runs.front();
-  fc::RunOptions o;
-  o.seed = before.seed;
-  o.learning = learning;
-  const fc::RunResult after = fc::RunProject(project, cell, o);
-  std::cout << "learning: seed " << before.seed << " again with the learned searches: "
-            << after.outcome << ", cycle time " << after.cycle_time_s << " s (was "
-            << before.cycle_time_s << " s)\n";
-  fc::WriteStateComparisonPng(
-      {before, after},
-      {"without learning (seed " + std::to_string(before.seed) + ")",
-       "with learning (seed " + std::to_string(after.seed) + ", after " +
-           std::to_string(runs.size()) + " runs)"},
-      (fs::path(out) / "learning.png").string(), project.name + ": state sequence with and without learning");
-  double sum = 0.0;
-  int n = 0;
-  for (size_t i = first_fast; i < runs.size(); ++i)
-    if (runs[i].success) {
-      sum += runs[i].cycle_time_s;
-      ++n;
-    }
-  std::cout << "learning: cycle time " << before.cycle_time_s << " s in the first trial, "
-            << (n ? sum / n : 0.0) << " s mean over the " << n
-            << " successful runs with learned searches (from trial " << first_fast + 1 << ")\n"
-            << "learning plot: " << (fs::path(out) / "learning.png").string() << "\n";
-  return true;
-}
-
 int RunCommand(const std::string& project_path, const std::string& out, uint64_t seed, int trials,
                int jobs, const std::string& learn_path) {
   const fc::Project project = fc::LoadProject(project_path);
-  const auto cell = fc::SimCell::Create(project.station);
-  fc::SearchLearning learning = LoadLearning(learn_path);
-  if (trials <= 0) {
-    fc::RunOptions o;
-    o.seed = seed;
-    if (!learn_path.empty()) o.learning = &learning;
-    const fc::RunResult r = fc::RunProject(project, cell, o);
-    const fc::ReportFiles f = fc::WriteRunReport(project, r, out);
-    if (!learn_path.empty()) SaveLearning(learning, learn_path);
-    std::cout << project.name << " seed " << seed << ": " << r.outcome << ", cycle time "
-              << r.cycle_time_s << " s, peak F/T force " << r.peak_contact_force << " N\n";
-    for (const fc::CriterionResult& c : r.criteria)
-      std::cout << "  " << c.part_frame << " -> " << c.target_frame << ": "
-                << c.position_error * 1000.0 << " mm (tolerance " << c.tolerance * 1000.0
-                << " mm) " << (c.ok ? "ok" : "NOT OK") << "\n";
-    std::cout << "report: " << f.html << "\n";
-    return r.success ? kExitOk : kExitTaskFailed;
-  }
-  std::vector<fc::RunResult> runs(trials);
-  std::atomic<int> next{0}, done{0};
+  fc::RunJobOptions o;
+  o.seed = seed;
+  o.trials = trials;
+  o.jobs = jobs;
+  o.learn_path = learn_path;
+  o.log = &std::cout;
   ProgressBar bar(trials);
-  bar.Update(0, "trials");
-  std::mutex error_mutex;
-  std::string error;
-  // Learning makes each trial depend on the ones before: they run in order.
-  if (!learn_path.empty()) jobs = 1;
-  auto worker = [&] {
-    for (int i = next++; i < trials; i = next++) {
-      fc::RunOptions o;
-      o.seed = seed + i;
-      if (!learn_path.empty()) o.learning = &learning;
-      try {
-        runs[i] = fc::RunProject(project, cell, o);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        error = e.what();
-      }
-      bar.Update(++done, "trials");
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < std::max(1, jobs); ++k) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  if (!error.empty()) throw std::runtime_error(error);
-  const fc::TrialsSummary s = fc::SummarizeTrials(runs);
-  std::vector<fc::HtmlImage> extra;
-  if (!learn_path.empty()) {
-    fs::create_directories(out);
-    if (ReportLearning(project, cell, runs, &learning, out))
-      extra.push_back({"State sequence without and with the learned box location (thesis "
-                       "Fig. 4.3): the first trial's seed again after the trials.",
-                       (fs::path(out) / "learning.png").string()});
-    SaveLearning(learning, learn_path);
+  if (trials > 0) o.trial_done = [&bar](int done, int) { bar.Update(done, "trials"); };
+  return fc::RunJob(project, out, o).success ? kExitOk : kExitTaskFailed;
+}
+
+// `forcecell run --service URL`: the same run on a service (server.h): register the project,
+// start the run, follow its progress, download its report files into `out`.
+class ServiceClient {
+ public:
+  ServiceClient(const std::string& url, const std::string& token)
+      : url_(fc::ParseHttpUrl(url, "--service")) {
+    if (!token.empty()) headers_.emplace_back("Authorization", "Bearer " + token);
   }
-  const fc::TrialsReportFiles files = fc::WriteTrialsReport(project, runs, s, out, extra);
-  // Full reports for the first trial and for every failure; the summary has the rest.
-  for (const fc::RunResult& r : runs)
-    if (!r.success || r.seed == seed)
-      fc::WriteRunReport(project, r, (fs::path(out) / "trials" / ("seed-" + std::to_string(r.seed))).string());
-  std::cout << project.name << ": " << s.successes << "/" << s.trials << " trials succeeded ("
-            << s.success_rate * 100.0 << " %), cycle time mean " << s.cycle_mean << " s (min "
-            << s.cycle_min << ", max " << s.cycle_max << ")\n";
-  for (const fc::FailureGroupStats& g : s.failure_reasons)
-    std::cout << "  " << g.count << " x " << g.reason << "\n";
-  std::cout << "report: " << files.html << "\n";
-  return s.successes == s.trials ? kExitOk : kExitTaskFailed;
+  // The answer's body; a non-2xx answer throws its error message.
+  fc::HttpResponse Call(const std::string& method, const std::string& path,
+                        const nlohmann::json& body = nullptr) {
+    fc::HttpResponse r =
+        fc::HttpRequest(url_, method, path, body.is_null() ? "" : body.dump(), headers_);
+    if (r.status < 200 || r.status > 299) {
+      std::string message = r.body;
+      try {
+        message = nlohmann::json::parse(r.body).at("error").get<std::string>();
+      } catch (const std::exception&) {
+      }
+      throw std::runtime_error(message + " (HTTP " + std::to_string(r.status) + " from " + method + " " + path + ")");
+    }
+    return r;
+  }
+  nlohmann::json Json(const std::string& method, const std::string& path,
+                      const nlohmann::json& body = nullptr) {
+    const fc::HttpResponse r = Call(method, path, body);
+    try {
+      return nlohmann::json::parse(r.body);
+    } catch (const nlohmann::json::exception&) {
+      throw std::runtime_error("the service answered " + method + " " + path + " with no JSON");
+    }
+  }
+
+ private:
+  fc::HttpUrl url_;
+  fc::HttpHeaders headers_;
+};
+
+int RunOnServiceCommand(const std::string& service, const std::string& token,
+                        const std::string& project_path, const std::string& out, uint64_t seed,
+                        int trials) {
+  ServiceClient client(service, token);
+  const nlohmann::json project =
+      client.Json("POST", "/projects", {{"path", fs::absolute(project_path).string()}});
+  const nlohmann::json queued = client.Json(
+      "POST", "/runs", {{"project", project.at("id")}, {"seed", seed}, {"trials", trials}});
+  const std::string id = queued.at("id");
+  std::cout << "service: run " << id << " of " << project.at("id").get<std::string>() << " on "
+            << service << "\n" << std::flush;
+  nlohmann::json run = queued;
+  const int width = 30;
+  for (;;) {
+    const std::string status = run.at("status");
+    const double p = run.value("progress", 0.0);
+    const int filled = std::clamp(static_cast<int>(width * p), 0, width);
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
+              << std::setw(3) << static_cast<int>(p * 100.0 + 0.5) << " % " << std::left
+              << std::setw(10) << status << std::right << std::flush;
+    if (status != "queued" && status != "running") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    run = client.Json("GET", "/runs/" + id);
+  }
+  std::cerr << "\n";
+  const std::string status = run.at("status");
+  const std::vector<std::string> files = run.value("files", std::vector<std::string>{});
+  if (status == "cancelled" || files.empty())
+    throw std::runtime_error("run " + id + " " + status + ": " + run.value("outcome", std::string()));
+  fs::create_directories(out);
+  for (const std::string& name : files) {
+    const fc::HttpResponse f = client.Call("GET", "/runs/" + id + "/files/" + name);
+    fc::WriteFileAtomically((fs::path(out) / name).string(), f.body);
+  }
+  const std::string name = project.value("name", std::string());
+  if (trials > 0)
+    std::cout << name << ": " << run.value("outcome", std::string()) << ", cycle time mean "
+              << run.value("cycle_time_s", 0.0) << " s\n";
+  else
+    std::cout << name << " seed " << seed << ": " << run.value("outcome", std::string())
+              << ", cycle time " << run.value("cycle_time_s", 0.0) << " s\n";
+  std::cout << "report: " << (fs::path(out) / "report.html").string() << "\n";
+  return status == "succeeded" ? kExitOk : kExitTaskFailed;
+}
+
+// `forcecell generate PROJECT --out DIR`: program.xml, SCXML, SkillSpecification and RAPID
+// (backend/codegen, thesis 6.3-6.4).
+int GenerateCommand(const std::string& project_path, const std::string& out) {
+  const fc::Project project = fc::LoadProject(project_path);
+  const std::vector<fc::codegen::GeneratedFile> files = fc::codegen::GenerateCode(project);
+  fc::codegen::WriteGeneratedFiles(files, out);
+  for (const fc::codegen::GeneratedFile& f : files) std::cout << (fs::path(out) / f.path).string() << "\n";
+  std::cout << project.name << ": " << files.size() << " files in " << out << " (see README.txt)\n";
+  return kExitOk;
 }
 
 int ValidateCommand(const std::string& file) {
@@ -372,6 +358,34 @@ int main(int argc, char** argv) {
                   "Learned search speeds (thesis 4.3): read from FILE when it exists, updated "
                   "with every run's contacts and written back; trials run in order");
 
+  std::string service_url, service_token, service_token_file;
+  run->add_option("--service", service_url,
+                  "Run on a forcecell service (http://HOST:PORT) and download the report into --out");
+  CLI::Option* run_token = run->add_option("--token", service_token, "Bearer token for --service");
+  run->add_option("--token-file", service_token_file, "File holding the bearer token for --service")
+      ->excludes(run_token);
+
+  fc::ServerOptions so;
+  so.workers = jobs;
+  std::string serve_token_file;
+  CLI::App* serve = app.add_subcommand("serve", "HTTP JSON API over the backend (runs as jobs on a worker pool)");
+  serve->add_option("--listen", so.listen, "HOST:PORT (port 0: any free port); a non-loopback HOST needs a token")
+      ->default_val("127.0.0.1:8765");
+  serve->add_option("--library", so.library_path, "Library file (default: $XDG_DATA_HOME/forcecell/library.db)");
+  serve->add_option("--workers", so.workers, "Runs at once (default: one per core)")->check(CLI::PositiveNumber);
+  serve->add_option("--queue-limit", so.queue_limit, "Queued runs at most; more are refused with 429")
+      ->check(CLI::PositiveNumber)
+      ->default_val(16);
+  serve->add_option("--data", so.data_dir, "Jobs and their reports (default: $XDG_DATA_HOME/forcecell/service)");
+  CLI::Option* serve_token = serve->add_option("--token", so.token, "Bearer token every request must carry");
+  serve->add_option("--token-file", serve_token_file, "File holding the bearer token")->excludes(serve_token);
+
+  std::string gen_project, gen_out;
+  CLI::App* generate = app.add_subcommand(
+      "generate", "Generate program.xml, SCXML and SkillSpecification skills and RAPID modules");
+  generate->add_option("PROJECT", gen_project, "Project folder (or its project.xml)")->required();
+  generate->add_option("--out", gen_out, "Output folder")->required();
+
   std::string skill_file;
   CLI::App* skill = app.add_subcommand("skill", "Skill specification tools");
   skill->require_subcommand(1);
@@ -414,7 +428,18 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
+    if (run->parsed() && !service_url.empty()) {
+      if (!learn_path.empty())
+        throw fc::InputError("command line", 0, "--learn", "not supported with --service");
+      const std::string token = service_token_file.empty() ? service_token : fc::ReadTokenFile(service_token_file);
+      return RunOnServiceCommand(service_url, token, project, out, seed, trials);
+    }
     if (run->parsed()) return RunCommand(project, out, seed, trials, jobs, learn_path);
+    if (serve->parsed()) {
+      if (!serve_token_file.empty()) so.token = fc::ReadTokenFile(serve_token_file);
+      return fc::ServeUntilSignal(so, std::cout);
+    }
+    if (generate->parsed()) return GenerateCommand(gen_project, gen_out);
     if (validate->parsed()) return ValidateCommand(skill_file);
     for (CLI::App* s : {lib_list, lib_search, lib_show, lib_import, lib_export, lib_add})
       if (s->parsed()) return LibraryCommand(s, la);

@@ -1,0 +1,72 @@
+// `forcecell generate`: the files it writes and its errors (InputError, exit code 2).
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "backend/codegen/generate.h"
+#include "station/errors.h"
+#include "station/xml_util.h"
+#include "tests/backend/codegen/test_util.h"
+
+namespace fc::codegen {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs the CLI; returns its exit code and puts stdout+stderr into *output.
+int RunCli(const std::string& args, std::string* output) {
+  const std::string cmd = std::string(FC_CLI_PATH) + " " + args + " 2>&1";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (f == nullptr) return -1;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, f)) > 0) output->append(buf, n);
+  const int status = pclose(f);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool HaveCli() { return std::string(FC_CLI_PATH).size() > 0 && fs::exists(FC_CLI_PATH); }
+
+TEST(CodegenGenerate, FilesForEveryPart) {
+  const Project p = LoadProject(test::StockProject("box-in-fixture"));
+  const std::vector<GeneratedFile> files = GenerateCode(p);
+  for (const char* path : {"program.xml", "skills/box_in_fixture.scxml", "skills/box_in_fixture.skill.xml",
+                           "rapid/T_ROB_L/box-in-fixture.mod", "README.txt"})
+    EXPECT_NE(test::FindFile(files, path), nullptr) << path;
+  const std::string& readme = test::FindFile(files, "README.txt")->content;
+  EXPECT_EQ(readme.find("Not generated"), std::string::npos) << readme;
+}
+
+TEST(CodegenGenerate, CliWritesTheFiles) {
+  if (!HaveCli()) GTEST_SKIP() << "forcecell not built";
+  const fs::path out = fs::path(::testing::TempDir()) / "fc_codegen_cli";
+  fs::remove_all(out);
+  std::string output;
+  ASSERT_EQ(RunCli("generate " + test::StockProject("snapfit-yumi") + " --out " + out.string(), &output), 0)
+      << output;
+  EXPECT_TRUE(fs::exists(out / "program.xml"));
+  EXPECT_TRUE(fs::exists(out / "skills" / "snapfit.scxml"));
+  EXPECT_FALSE(fs::exists(out / "skills" / "snapfit.skill.xml"));
+  EXPECT_TRUE(fs::exists(out / "rapid" / "T_ROB_L" / "snapfit-yumi.mod"));
+  EXPECT_NE(xmlio::ReadFile((out / "README.txt").string()).find("not generated"), std::string::npos);
+}
+
+TEST(CodegenGenerate, UnknownProjectIsAnInputErrorAndExitCode2) {
+  const std::string missing = (fs::path(::testing::TempDir()) / "no-such-project").string();
+  EXPECT_THROW(LoadProject(missing), InputError);
+  if (!HaveCli()) GTEST_SKIP() << "forcecell not built";
+  std::string output;
+  EXPECT_EQ(RunCli("generate " + missing + " --out " + ::testing::TempDir() + "/x", &output), 2);
+  EXPECT_NE(output.find("error: "), std::string::npos) << output;
+  EXPECT_NE(output.find("no-such-project: cannot read file"), std::string::npos) << output;
+}
+
+TEST(CodegenGenerate, UnwritableOutputIsAnInputError) {
+  const Project p = LoadProject(test::StockProject("box-in-fixture"));
+  EXPECT_THROW(WriteGeneratedFiles(GenerateCode(p), "/proc/forcecell-cannot-write-here"), InputError);
+}
+
+}  // namespace
+}  // namespace fc::codegen
