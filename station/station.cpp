@@ -72,6 +72,37 @@ PoseUncertaintySpec ParseUncertainty(const Element& e) {
   return u;
 }
 
+std::vector<LatchSpec> ParseLatches(const Element& e) {
+  std::vector<LatchSpec> latches;
+  for (const Element& l : e.Children("latch")) {
+    l.AllowAttributes({"name", "xyz", "rpy_deg", "axis", "stiffness", "damping", "preload",
+                       "travel", "mass"});
+    l.AllowChildren({"box", "cylinder", "sphere", "capsule"});
+    LatchSpec L;
+    L.name = l.String("name");
+    for (const LatchSpec& o : latches)
+      if (o.name == L.name) l.Fail("@name", "duplicate latch name '" + L.name + "'");
+    L.X_FL = l.Pose();
+    const Vector3 axis = l.Vec3("axis", L.axis);
+    if (axis.norm() < 1e-9) l.Fail("@axis", "must not be zero");
+    L.axis = axis.normalized();
+    L.stiffness = l.Number("stiffness", L.stiffness);
+    L.damping = l.Number("damping", L.damping);
+    L.preload = l.Number("preload", L.preload);
+    L.travel = l.Number("travel", L.travel);
+    L.mass = l.Number("mass", L.mass);
+    if (!(L.stiffness > 0)) l.Fail("@stiffness", "must be > 0 N/m");
+    if (L.damping < 0) l.Fail("@damping", "must be >= 0");
+    if (L.preload < 0) l.Fail("@preload", "must be >= 0 N");
+    if (!(L.travel > 0)) l.Fail("@travel", "must be > 0 m");
+    if (!(L.mass > 0)) l.Fail("@mass", "must be > 0 kg");
+    L.shapes = ParseShapes(l);
+    L.line = l.line();
+    latches.push_back(L);
+  }
+  return latches;
+}
+
 }  // namespace
 
 std::string ResolvePath(const std::string& path, const std::string& base_dir) {
@@ -182,38 +213,13 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     f.conveyor_velocity = e.Vec3("conveyor_velocity", Vector3::Zero());
     if (f.IsConveyor() && f.mount != "world")
       e.Fail("@conveyor_velocity", "a conveyor is mounted on the world");
-    for (const Element& l : e.Children("latch")) {
-      l.AllowAttributes({"name", "xyz", "rpy_deg", "axis", "stiffness", "damping", "preload",
-                         "travel", "mass"});
-      l.AllowChildren({"box", "cylinder", "sphere", "capsule"});
-      LatchSpec L;
-      L.name = l.String("name");
-      for (const LatchSpec& o : f.latches)
-        if (o.name == L.name) l.Fail("@name", "duplicate latch name '" + L.name + "'");
-      L.X_FL = l.Pose();
-      const Vector3 axis = l.Vec3("axis", L.axis);
-      if (axis.norm() < 1e-9) l.Fail("@axis", "must not be zero");
-      L.axis = axis.normalized();
-      L.stiffness = l.Number("stiffness", L.stiffness);
-      L.damping = l.Number("damping", L.damping);
-      L.preload = l.Number("preload", L.preload);
-      L.travel = l.Number("travel", L.travel);
-      L.mass = l.Number("mass", L.mass);
-      if (!(L.stiffness > 0)) l.Fail("@stiffness", "must be > 0 N/m");
-      if (L.damping < 0) l.Fail("@damping", "must be >= 0");
-      if (L.preload < 0) l.Fail("@preload", "must be >= 0 N");
-      if (!(L.travel > 0)) l.Fail("@travel", "must be > 0 m");
-      if (!(L.mass > 0)) l.Fail("@mass", "must be > 0 kg");
-      L.shapes = ParseShapes(l);
-      L.line = l.line();
-      f.latches.push_back(L);
-    }
+    f.latches = ParseLatches(e);
     f.line = e.line();
     spec.fixtures.push_back(f);
   }
   for (const Element& e : root.Children("part")) {
     e.AllowAttributes({"name", "mass", "material", "xyz", "rpy_deg", "grip_torque"});
-    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "uncertainty"});
+    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "uncertainty", "latch"});
     PartSpec p;
     p.name = e.String("name");
     unique(e, p.name);
@@ -223,6 +229,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     p.X_WP = e.Pose();
     p.shapes = ParseShapes(e);
     p.uncertainty = ParseUncertainty(e);
+    p.latches = ParseLatches(e);
     p.grip_torque = e.Number("grip_torque", 0.0);
     if (p.grip_torque < 0) e.Fail("@grip_torque", "must be >= 0 Nm (0 = the grip never slips)");
     p.line = e.line();
@@ -401,6 +408,17 @@ std::string WriteStationSpec(const StationSpec& spec) {
       s << "/>\n";
     }
   };
+  auto latches = [&](const std::vector<LatchSpec>& list) {
+    for (const LatchSpec& L : list) {
+      s << "    <latch name=\"" << L.name << "\" " << FormatPoseAttributes(L.X_FL) << " axis=\""
+        << FormatVector(L.axis) << "\" stiffness=\"" << FormatNumber(L.stiffness)
+        << "\" damping=\"" << FormatNumber(L.damping) << "\" preload=\""
+        << FormatNumber(L.preload) << "\" travel=\"" << FormatNumber(L.travel) << "\" mass=\""
+        << FormatNumber(L.mass) << "\">\n";
+      shapes(L.shapes);
+      s << "    </latch>\n";
+    }
+  };
   s << "<station version=\"" << spec.version << "\">\n";
   for (const MaterialSpec& m : spec.materials)
     s << "  <material name=\"" << m.name << "\" stiffness=\"" << FormatNumber(m.stiffness)
@@ -431,15 +449,7 @@ std::string WriteStationSpec(const StationSpec& spec) {
     if (f.IsConveyor()) s << " conveyor_velocity=\"" << FormatVector(f.conveyor_velocity) << "\"";
     s << ">\n";
     shapes(f.shapes);
-    for (const LatchSpec& L : f.latches) {
-      s << "    <latch name=\"" << L.name << "\" " << FormatPoseAttributes(L.X_FL) << " axis=\""
-        << FormatVector(L.axis) << "\" stiffness=\"" << FormatNumber(L.stiffness)
-        << "\" damping=\"" << FormatNumber(L.damping) << "\" preload=\""
-        << FormatNumber(L.preload) << "\" travel=\"" << FormatNumber(L.travel) << "\" mass=\""
-        << FormatNumber(L.mass) << "\">\n";
-      shapes(L.shapes);
-      s << "    </latch>\n";
-    }
+    latches(f.latches);
     if (f.uncertainty.Any())
       s << "    <uncertainty xyz=\"" << FormatVector(f.uncertainty.xyz) << "\" rpy_deg=\""
         << FormatVector(f.uncertainty.rpy * (180.0 / M_PI)) << "\"/>\n";
@@ -451,6 +461,7 @@ std::string WriteStationSpec(const StationSpec& spec) {
     if (p.grip_torque > 0) s << " grip_torque=\"" << FormatNumber(p.grip_torque) << "\"";
     s << ">\n";
     shapes(p.shapes);
+    latches(p.latches);
     s << "    <uncertainty xyz=\"" << FormatVector(p.uncertainty.xyz) << "\" rpy_deg=\""
       << FormatVector(p.uncertainty.rpy * (180.0 / M_PI)) << "\""
       << (p.uncertainty.flip_z ? " flip=\"z\"" : "") << "/>\n";

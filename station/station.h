@@ -108,6 +108,7 @@ struct PartSpec {
   std::vector<ShapeSpec> shapes;
   Isometry3 X_WP = Isometry3::Identity();   // nominal initial pose
   PoseUncertaintySpec uncertainty;
+  std::vector<LatchSpec> latches;           // e.g. the snap lips of a box the robot carries
   // The largest torque about the fingers' axis a grasp of this part holds before it slips
   // and the grip is lost [Nm]; 0 = never (the fingers' friction torque: about mu F a per pad)
   double grip_torque = 0.0;

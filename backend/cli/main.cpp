@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "backend/codegen/generate.h"
+#include "backend/library/assembly_planner.h"
 #include "backend/library/default_library.h"
 #include "backend/library/station_capabilities.h"
 #include "backend/service/http_client.h"
@@ -162,6 +163,24 @@ int GenerateCommand(const std::string& project_path, const std::string& out) {
   fc::codegen::WriteGeneratedFiles(files, out);
   for (const fc::codegen::GeneratedFile& f : files) std::cout << (fs::path(out) / f.path).string() << "\n";
   std::cout << project.name << ": " << files.size() << " files in " << out << " (see README.txt)\n";
+  return kExitOk;
+}
+
+// `forcecell plan STATION --out DIR`: the station's assembly graph planned into a project
+// folder (thesis 6.2): position-based picks, the library's sensor skills for the matings.
+int PlanCommand(const std::string& station_path, const std::string& out, const std::string& name,
+                const std::string& library_path) {
+  const fc::StationModel station = fc::CompileStation(fc::LoadStationSpec(station_path));
+  fc::SkillLibrary lib = fc::OpenLibrary(library_path);
+  const std::string project_name =
+      name.empty() ? fs::path(out).filename().string() : name;
+  const fc::AssemblyPlan plan = fc::PlanAssembly(station, lib, project_name);
+  const std::string dir = fc::WriteAssemblyPlan(plan, out);
+  std::cout << project_name << ": " << plan.order.size()
+            << (plan.order.size() == 1 ? " operation" : " operations") << " from the assembly graph of "
+            << station_path << "\n";
+  for (size_t i = 0; i < plan.steps.size(); ++i) std::cout << "  " << i + 1 << ". " << plan.steps[i] << "\n";
+  std::cout << "project: " << dir << " (forcecell run " << dir << " --out ...)\n";
   return kExitOk;
 }
 
@@ -386,6 +405,14 @@ int main(int argc, char** argv) {
   generate->add_option("PROJECT", gen_project, "Project folder (or its project.xml)")->required();
   generate->add_option("--out", gen_out, "Output folder")->required();
 
+  std::string plan_station, plan_out, plan_name, plan_library;
+  CLI::App* plan = app.add_subcommand(
+      "plan", "Plan a station's assembly graph into a runnable project (skills from the library)");
+  plan->add_option("STATION", plan_station, "station.xml with an <assembly>")->required();
+  plan->add_option("--out", plan_out, "Project folder to write")->required();
+  plan->add_option("--name", plan_name, "Project name (default: the folder's name)");
+  plan->add_option("--library", plan_library, "Skill library (default: the user's library)");
+
   std::string skill_file;
   CLI::App* skill = app.add_subcommand("skill", "Skill specification tools");
   skill->require_subcommand(1);
@@ -440,6 +467,7 @@ int main(int argc, char** argv) {
       return fc::ServeUntilSignal(so, std::cout);
     }
     if (generate->parsed()) return GenerateCommand(gen_project, gen_out);
+    if (plan->parsed()) return PlanCommand(plan_station, plan_out, plan_name, plan_library);
     if (validate->parsed()) return ValidateCommand(skill_file);
     for (CLI::App* s : {lib_list, lib_search, lib_show, lib_import, lib_export, lib_add})
       if (s->parsed()) return LibraryCommand(s, la);

@@ -110,7 +110,6 @@ AssemblyPlan PlanAssembly(const StationModel& model, SkillLibrary& library, cons
   plan.station = in;
   plan.station.assembly = AssemblySpec();  // the generated project runs its program
   const StationCapabilities caps = DeriveCapabilities(in);
-  std::set<std::string> moved_parts;
   std::map<std::string, std::string> skill_file_of;  // "name@version" -> file
   std::ostringstream program, success;
 
@@ -127,18 +126,34 @@ AssemblyPlan PlanAssembly(const StationModel& model, SkillLibrary& library, cons
     return X;
   };
 
+  // Where the parts earlier operations moved are now (nominally): part -> (the frame it was
+  // put at, its pose relative to that frame). Frames on them are re-expressed from there.
+  std::map<std::string, std::pair<std::string, Isometry3>> assembled;
+  // A frame as the plan must use it: itself, or, on a moved part, a generated frame attached
+  // where that part now is.
+  auto placed = [&](const std::string& frame, const std::string& op_id) -> std::string {
+    Isometry3 X_P_F = Isometry3::Identity();
+    const FrameSpec* fr = model.FindFrame(frame);
+    while (fr != nullptr && model.FindFrame(fr->attached_to) != nullptr) {
+      X_P_F = fr->X_AF * X_P_F;
+      fr = model.FindFrame(fr->attached_to);
+    }
+    if (fr == nullptr) return frame;
+    const auto it = assembled.find(fr->attached_to);
+    if (it == assembled.end()) return frame;
+    X_P_F = fr->X_AF * X_P_F;
+    const std::string name = "gen_" + op_id + "_" + frame;
+    for (const FrameSpec& g : plan.station.frames)
+      if (g.name == name) return name;
+    add_frame(name, it->second.first, it->second.second * X_P_F);
+    return name;
+  };
+
   for (const AssemblyOperationSpec* opp : Order(in)) {
     const AssemblyOperationSpec& op = *opp;
     const std::string f = Field(op);
     plan.order.push_back(op.id);
-    // A target on a part an earlier operation moved would need that part's assembled pose.
-    const FrameSpec* target = model.FindFrame(op.target_frame);
-    for (const FrameSpec* t = target; t != nullptr; t = model.FindFrame(t->attached_to))
-      if (moved_parts.count(t->attached_to))
-        throw InputError(file, op.line, f + "/relation/@target",
-                         "'" + op.target_frame + "' is on " + t->attached_to +
-                             ", which an earlier operation moved: relations to moved parts are "
-                             "not supported yet (attach the target to the fixture)");
+    const std::string target = placed(op.target_frame, op.id);
     const AssemblyGraspSpec* grasp = nullptr;
     for (const AssemblyGraspSpec& g : in.assembly.grasps)
       if (g.part == op.moved) grasp = &g;
@@ -191,7 +206,7 @@ AssemblyPlan PlanAssembly(const StationModel& model, SkillLibrary& library, cons
                              Join({tool_ids.begin(), tool_ids.end()}) + "}: bind them");
       AssemblyBindSpec bf, bt;
       bf.frame = *frame_ids.begin();
-      bf.to = op.target_frame;
+      bf.to = op.target_frame;  // placed() below
       bt.tool = *tool_ids.begin();
       bt.part_frame = op.part_frame;
       binds = {bf, bt};
@@ -202,7 +217,7 @@ AssemblyPlan PlanAssembly(const StationModel& model, SkillLibrary& library, cons
         if (!frame_ids.count(b.frame))
           throw InputError(file, b.line ? b.line : op.line, f + "/skill/bind/@frame",
                            "skill '" + op.skill + "' has no frame '" + b.frame + "'");
-        bind_xml << "      <bind frame=\"" << b.frame << "\" to=\"" << b.to << "\"/>\n";
+        bind_xml << "      <bind frame=\"" << b.frame << "\" to=\"" << placed(b.to, op.id) << "\"/>\n";
         continue;
       }
       if (!tool_ids.count(b.tool))
@@ -227,16 +242,16 @@ AssemblyPlan PlanAssembly(const StationModel& model, SkillLibrary& library, cons
     // shifted by start_offset in the target's axes) and above it, the retract.
     const std::string above = "gen_" + op.id + "_above_" + op.moved;
     add_frame(above, grasp->frame, translate(0, 0, -grasp->approach));
-    std::string start = op.start;
+    std::string start = op.start.empty() ? "" : placed(op.start, op.id);
     if (start.empty()) {
       start = "gen_" + op.id + "_start";
       const Vector3& o = op.start_offset;
-      add_frame(start, op.target_frame,
+      add_frame(start, target,
                 translate(o.x(), o.y(), o.z()) * part_frame.X_AF.inverse() * grasp_frame.X_AF);
     }
     const std::string start_above = "gen_" + op.id + "_start_above";
     add_frame(start_above, start, translate(0, 0, -0.04));
-    std::string retract = op.retract;
+    std::string retract = op.retract.empty() ? "" : placed(op.retract, op.id);
     if (retract.empty()) {
       retract = "gen_" + op.id + "_retract";
       add_frame(retract, start, translate(0, 0, -0.06));
@@ -261,7 +276,8 @@ AssemblyPlan PlanAssembly(const StationModel& model, SkillLibrary& library, cons
     plan.steps.push_back(op.id + ": pick " + op.moved + " (position), move to " + start +
                          " (position), " + rec->name + " v" + std::to_string(rec->version) +
                          " (sensor skill, " + op.sensor + "), release, retract (position)");
-    moved_parts.insert(op.moved);
+    // Where the moved part is now: its relation frame at the target.
+    assembled[op.moved] = {target, part_frame.X_AF.inverse()};
   }
   std::ostringstream x;
   x << "<?xml version=\"1.0\"?>\n"

@@ -16,8 +16,9 @@
 // retract) are generated into the station, so the result is an ordinary project folder that
 // `forcecell run` executes and people can read.
 //
-// Not yet: a relation whose target is on a part an earlier operation moved (it needs that
-// part's assembled pose), and two-arm skills as operations. Both are InputErrors that say so.
+// Frames on a part an earlier operation moved (the slot of a box put into a fixture) are
+// re-expressed from where that operation put it, as the relation says. Not yet: two-arm
+// skills as operations (an InputError that says so).
 
 #include <string>
 #include <utility>

@@ -65,6 +65,29 @@ std::string ShapeGeom(const ShapeSpec& s, const std::string& name, const std::st
   return g.str();
 }
 
+// Snap latches of a fixture or part `owner`: spring-loaded slides resting preloaded against
+// their stop at q = 0, children of the owner's body.
+void EmitLatches(std::ostringstream& x, const std::string& owner, const std::vector<LatchSpec>& latches,
+                 const MaterialSpec& m, double dt, const std::string& indent) {
+  for (const LatchSpec& L : latches) {
+    const std::string name = owner + "/latch/" + L.name;
+    x << indent << "<body name=\"" << name << "\" " << PoseAttr(L.X_FL) << ">\n"
+      << indent << "  <inertial pos=\"0 0 0\" mass=\"" << Num(L.mass)
+      << "\" diaginertia=\"1e-7 1e-7 1e-7\"/>\n"
+      << indent << "  <joint name=\"" << name << "\" type=\"slide\" axis=\"" << Vec(L.axis)
+      << "\" stiffness=\"" << Num(L.stiffness) << "\" springref=\""
+      << Num(L.preload / L.stiffness) << "\" damping=\"" << Num(L.damping)
+      << "\" limited=\"true\" range=\"" << Num(-L.travel) << " 0\" solreflimit=\""
+      << Num(2 * dt) << " 1\" armature=\"1e-4\"/>\n";
+    int g = 0;
+    for (const ShapeSpec& s : L.shapes)
+      x << indent << "  "
+        << ShapeGeom(s, name + "/g" + std::to_string(g++),
+                     std::string(kEnvCollision) + " mass=\"0\" " + ContactAttr(m, dt));
+    x << indent << "</body>\n";
+  }
+}
+
 // A robot link's collision primitive as a station shape (no value for meshes).
 std::optional<ShapeSpec> ToShape(const Geometry& g) {
   ShapeSpec s;
@@ -258,23 +281,7 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
       x << indent << "  "
         << ShapeGeom(s, "fixture/" + f.name + "/g" + std::to_string(k++),
                      std::string(kEnvCollision) + " " + ContactAttr(m, dt));
-    // Snap latches: spring-loaded slides resting preloaded against their stop at q = 0.
-    for (const LatchSpec& L : f.latches) {
-      const std::string name = "fixture/" + f.name + "/latch/" + L.name;
-      x << indent << "  <body name=\"" << name << "\" " << PoseAttr(L.X_FL) << ">\n"
-        << indent << "    <inertial pos=\"0 0 0\" mass=\"" << Num(L.mass)
-        << "\" diaginertia=\"1e-7 1e-7 1e-7\"/>\n"
-        << indent << "    <joint name=\"" << name << "\" type=\"slide\" axis=\"" << Vec(L.axis)
-        << "\" stiffness=\"" << Num(L.stiffness) << "\" springref=\""
-        << Num(L.preload / L.stiffness) << "\" damping=\"" << Num(L.damping)
-        << "\" limited=\"true\" range=\"" << Num(-L.travel) << " 0\" armature=\"1e-4\"/>\n";
-      int g = 0;
-      for (const ShapeSpec& s : L.shapes)
-        x << indent << "    "
-          << ShapeGeom(s, name + "/g" + std::to_string(g++),
-                       std::string(kEnvCollision) + " mass=\"0\" " + ContactAttr(m, dt));
-      x << indent << "  </body>\n";
-    }
+    EmitLatches(x, "fixture/" + f.name, f.latches, m, dt, indent + "  ");
     x << indent << "</body>\n";
   };
 
@@ -314,6 +321,7 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
         << ShapeGeom(s, "part/" + p.name + "/g" + std::to_string(k++),
                      std::string(kEnvCollision) + " mass=\"" + Num(p.mass * ShapeVolume(s) / volume) +
                          "\" " + ContactAttr(m, dt));
+    EmitLatches(x, "part/" + p.name, p.latches, m, dt, "      ");
     x << "    </body>\n";
   }
   x << "  </worldbody>\n";

@@ -170,3 +170,43 @@ TEST(SimThreadTest, ThreadsEstimatedSensorsAndFlipsSurviveAWriteAndRead) {
 
 }  // namespace
 }  // namespace fc
+
+namespace fc {
+namespace {
+
+TEST(SimPartLatchTest, APartsLatchIsASpringLipThatTravelsWithThePart) {
+  // A 50 g box dropped 5 mm onto the table with a latch on its side: the lip body is the
+  // box's child on a preloaded slide, so it lands with the box and stays at its stop.
+  const StationModel st = CompileStation(ParseStationSpec(
+      "<station version=\"1\">"
+      "<material name=\"abs\" stiffness=\"0\" damping=\"0\" friction=\"0.3\"/>"
+      "<part name=\"box\" mass=\"0.05\" material=\"abs\" xyz=\"0.5 0 0.025\">"
+      "<box size=\"0.04 0.04 0.04\"/>"
+      "<latch name=\"lip\" xyz=\"0.021 0 0.01\" axis=\"-1 0 0\" stiffness=\"5000\" damping=\"2\" "
+      "preload=\"2\" travel=\"0.002\" mass=\"0.001\">"
+      "<capsule radius=\"0.0015\" length=\"0.008\" rpy_deg=\"90 0 0\"/></latch>"
+      "</part></station>",
+      "latch-station.xml", FC_SOURCE_DIR));
+  ASSERT_EQ(st.spec.parts[0].latches.size(), 1u);
+  // the writer keeps it
+  const StationSpec back = ParseStationSpec(WriteStationSpec(st.spec), "w.xml", FC_SOURCE_DIR);
+  ASSERT_EQ(back.parts[0].latches.size(), 1u);
+  EXPECT_DOUBLE_EQ(back.parts[0].latches[0].preload, 2.0);
+  const auto cell = SimCell::Create(st);
+  const int lip = mj_name2id(cell->mj(), mjOBJ_BODY, "part/box/latch/lip");
+  ASSERT_GE(lip, 0);
+  EXPECT_EQ(cell->mj()->body_parentid[lip], cell->FindPartBody("box"));
+  SimCellData d(cell, 1);
+  d.Start();
+  for (int k = 0; k < 100; ++k) d.Tick();
+  const Isometry3 X_box = d.TruePartPose("box");
+  EXPECT_NEAR(X_box.translation().z(), 0.02, 2e-4);  // landed
+  const Isometry3 X_lip = X_box.inverse() * d.TrueBodyPose(lip);
+  // at its stop, to within MuJoCo's soft joint limit (its solref is the stiffest allowed,
+  // 2 time steps; the limit still gives 0.1 mm under the 2 N preload on a 1 g lip)
+  EXPECT_NEAR((X_lip.translation() - Vector3(0.021, 0, 0.01)).norm(), 0.0, 2e-4);
+  EXPECT_NEAR(X_lip.translation().y(), 0.0, 1e-6);  // and only along its axis
+}
+
+}  // namespace
+}  // namespace fc
