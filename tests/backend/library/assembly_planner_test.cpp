@@ -89,6 +89,46 @@ std::string PlanError(const StationModel& station, SkillLibrary& lib) {
   return "";
 }
 
+TEST(AssemblyPlannerTest, FramesOnAPartAnEarlierOperationMovedAreTakenFromWhereItWasPut) {
+  // A second operation onto the box after the first put it into the fixture: its target, a
+  // frame on the box, must be planned where the box then is (fixture corner * box corner^-1
+  // * the frame), not where the box lay in its tray.
+  const std::string path = kProjects + "box-in-fixture/station.xml";
+  std::ifstream f(path);
+  std::string xml((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string extra = R"(
+  <part name="lid" mass="0.01" material="abs" xyz="0.3 0.3 0.005"><box size="0.03 0.03 0.01"/></part>
+  <frame name="lid_bottom" attached_to="lid" xyz="0 0 -0.005" rpy_deg="0 0 0"/>
+  <frame name="lid_grasp" attached_to="lid" xyz="0 0 0.0125" rpy_deg="180 0 0"/>
+  <frame name="box_top" attached_to="gray_box" xyz="0 0 0.02" rpy_deg="0 0 0"/>)";
+  xml.replace(xml.find("  <assembly"), 0, extra + "\n");
+  const std::string op = R"(
+    <grasp part="lid" frame="lid_grasp" tool="gripper_left"/>
+    <operation id="lid_on_box" moved="lid" base="box_into_fixture">
+      <relation frame="lid_bottom" target="box_top"/>
+      <skill name="guarded_motion" sensor="table_ft"/>
+    </operation>)";
+  xml.replace(xml.find("  </assembly>"), 0, op + "\n");
+  const StationModel st = CompileStation(ParseStationSpec(xml, path, kProjects + "box-in-fixture"));
+  testing::TempDir dir;
+  SkillLibrary lib = OpenLibrary(dir / "library.db");
+  const AssemblyPlan plan = PlanAssembly(st, lib, "two-ops");
+  ASSERT_EQ(plan.order, (std::vector<std::string>{"box_into_fixture", "lid_on_box"}));
+  const FrameSpec* moved = nullptr;
+  for (const FrameSpec& fr : plan.station.frames)
+    if (fr.name == "gen_lid_on_box_box_top") moved = &fr;
+  ASSERT_NE(moved, nullptr);
+  EXPECT_EQ(moved->attached_to, "fixture_corner");
+  const Isometry3 expected =
+      st.FindFrame("box_corner")->X_AF.inverse() * st.FindFrame("box_top")->X_AF;
+  EXPECT_TRUE(moved->X_AF.isApprox(expected, 1e-12));
+  // the lid's start is planned from there; the success criterion keeps the real frames
+  EXPECT_NE(plan.project_xml.find("target_frame=\"box_top\""), std::string::npos);
+  EXPECT_NE(plan.project_xml.find("<bind frame=\"f1\" to=\"gen_lid_on_box_box_top\"/>"),
+            std::string::npos)
+      << plan.project_xml;
+}
+
 TEST(AssemblyPlannerTest, BadGraphsNameTheOperationAndWhatIsWrong) {
   testing::TempDir dir;
   SkillLibrary lib = OpenLibrary(dir / "library.db");
