@@ -58,9 +58,25 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
+// A folder with a station.xml whose <assembly> plans the program and no project.xml is run
+// by planning it first (into OUT/planned, skills from the user's library).
+std::string PlannedIfNeeded(const std::string& path, const std::string& out) {
+  const fs::path dir(path);
+  if (!fs::is_directory(dir) || fs::exists(dir / "project.xml") || !fs::exists(dir / "station.xml"))
+    return path;
+  const fc::StationModel station = fc::CompileStation(fc::LoadStationSpec((dir / "station.xml").string()));
+  if (station.spec.assembly.Empty()) return path;
+  fc::SkillLibrary lib = fc::OpenLibrary("");
+  const fc::AssemblyPlan plan = fc::PlanAssembly(station, lib, dir.filename().string());
+  const std::string planned = fc::WriteAssemblyPlan(plan, (fs::path(out) / "planned").string());
+  std::cout << "planned from the assembly graph: " << planned << "\n";
+  for (size_t i = 0; i < plan.steps.size(); ++i) std::cout << "  " << i + 1 << ". " << plan.steps[i] << "\n";
+  return planned;
+}
+
 int RunCommand(const std::string& project_path, const std::string& out, uint64_t seed, int trials,
                int jobs, const std::string& learn_path) {
-  const fc::Project project = fc::LoadProject(project_path);
+  const fc::Project project = fc::LoadProject(PlannedIfNeeded(project_path, out));
   fc::RunJobOptions o;
   o.seed = seed;
   o.trials = trials;

@@ -129,6 +129,34 @@ TEST(AssemblyPlannerTest, FramesOnAPartAnEarlierOperationMovedAreTakenFromWhereI
       << plan.project_xml;
 }
 
+TEST(AssemblyPlannerTest, TheThesisSnapfitExampleIsPlannedFromItsGraphAndRuns) {
+  // Thesis 6.2's example: pick the box, put it into the fixture (box_in_fixture), pick the
+  // switch, snapfit, retract: two operations, the second onto the result of the first, both
+  // skills from the library, the snapfit's frames on the box taken from where the first put it.
+  testing::TempDir dir;
+  SkillLibrary lib = OpenLibrary(dir / "library.db");
+  const StationModel st =
+      CompileStation(LoadStationSpec(kProjects + "snapfit-graph-yumi/station.xml"));
+  const AssemblyPlan plan = PlanAssembly(st, lib, "snapfit-graph");
+  ASSERT_EQ(plan.order, (std::vector<std::string>{"box_in_pocket", "snapfit"}));
+  ASSERT_EQ(plan.skills.size(), 2u);
+  EXPECT_EQ(plan.skills[0].first, "box_in_fixture");
+  EXPECT_EQ(plan.skills[1].first, "snapfit");
+  EXPECT_NE(plan.project_xml.find("<bind frame=\"f1\" to=\"gen_snapfit_slot_f1\"/>"),
+            std::string::npos);
+  const Project p = LoadProject(WriteAssemblyPlan(plan, dir / "planned"));
+  const auto cell = SimCell::Create(p.station);
+  for (uint64_t seed = 1; seed <= 2; ++seed) {
+    RunOptions o;
+    o.seed = seed;
+    const RunResult r = RunProject(p, cell, o);
+    EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
+    int skills = 0;
+    for (const StepRecord& s : r.steps) skills += s.name == "snap";
+    EXPECT_EQ(skills, 1);  // the snapfit ran through its snap
+  }
+}
+
 TEST(AssemblyPlannerTest, BadGraphsNameTheOperationAndWhatIsWrong) {
   testing::TempDir dir;
   SkillLibrary lib = OpenLibrary(dir / "library.db");
