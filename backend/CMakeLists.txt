@@ -28,7 +28,7 @@ find_package(Qt6 REQUIRED COMPONENTS HttpServer)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/openapi.json)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/service/openapi.json FC_OPENAPI_JSON)
 configure_file(service/openapi.h.in ${PROJECT_BINARY_DIR}/generated/forcecell/service_openapi.h @ONLY)
-fc_module(fc_service service PUBLIC fc_skills fc_library nlohmann_json::nlohmann_json
+fc_module(fc_service service PUBLIC fc_skills fc_library fc_codegen nlohmann_json::nlohmann_json
           PRIVATE Qt6::Gui Qt6::HttpServer)
 
 file(GLOB FC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -24,6 +24,7 @@
 #include <optional>
 #include <sstream>
 
+#include "backend/codegen/generate.h"
 #include "backend/library/default_library.h"
 #include "backend/library/library_bundle.h"
 #include "backend/library/skill_library.h"
@@ -337,6 +338,7 @@ class Server::Impl {
   // Handlers.
   Reply AddProject(const QHttpServerRequest& req);
   Reply StartRun(const QHttpServerRequest& req);
+  Reply Generate(const QHttpServerRequest& req);
   Reply GetRun(const std::string& id);
   Reply CancelRun(const std::string& id);
   Reply RunFile(const std::string& id, const std::string& name);
@@ -477,7 +479,7 @@ Reply Server::Impl::Dispatch(const Route& route, const std::vector<std::string>&
     case RouteId::kExportLibrary:
       return ExportLibrary(req);
     case RouteId::kGenerate:
-      throw HttpError{501, "code generation is not available in this version of the service", ""};
+      return Generate(req);
   }
   FC_DEMAND(false);
   return {};
@@ -549,6 +551,25 @@ JobRecord Server::Impl::RequireJob(const std::string& id) const {
   const std::optional<JobRecord> j = jobs_->Get(id);
   if (!j) throw HttpError{404, "no run \"" + id + "\"", "id"};
   return *j;
+}
+
+// POST /generate {"project": id}: the generated files of `forcecell generate` (program.xml,
+// SCXML, SkillSpecification, RAPID), as {"project", "files": {path: text}}.
+Reply Server::Impl::Generate(const QHttpServerRequest& req) {
+  const json body = Body(req);
+  const std::string project_id = RequiredString(body, "project");
+  std::string path;
+  {
+    std::lock_guard<std::mutex> lock(projects_mutex_);
+    const auto it = std::find_if(projects_.begin(), projects_.end(),
+                                 [&](const ProjectEntry& p) { return p.id == project_id; });
+    if (it == projects_.end())
+      throw HttpError{400, "project: no project \"" + project_id + "\" (register it with POST /projects)", "project"};
+    path = it->path;
+  }
+  json files = json::object();
+  for (const codegen::GeneratedFile& f : codegen::GenerateCode(LoadProject(path))) files[f.path] = f.content;
+  return JsonReply({{"project", project_id}, {"files", files}});
 }
 
 Reply Server::Impl::StartRun(const QHttpServerRequest& req) {

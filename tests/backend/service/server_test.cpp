@@ -163,6 +163,22 @@ TEST(ServerTest, RunsTheStockProjectAndServesItsReport) {
   EXPECT_TRUE(queued["status"] == "queued" || queued["status"] == "running") << started.body;
   EXPECT_DOUBLE_EQ(queued["expected_time_s"].get<double>(), 120.0);  // no earlier run: max_time
 
+  // the code generation of the same project, inline (forcecell generate's files)
+  const HttpResponse gen = Call(s, "POST", "/generate", json{{"project", project}}.dump());
+  ASSERT_EQ(gen.status, 200) << gen.body;
+  const json generated = Json(gen)["files"];
+  ASSERT_TRUE(generated.contains("program.xml")) << gen.body.substr(0, 300);
+  EXPECT_NE(generated["program.xml"].get<std::string>().find("box_in_fixture"), std::string::npos);
+  bool scxml = false, rapid = false;
+  for (const auto& [path, text] : generated.items()) {
+    scxml |= path.find(".scxml") != std::string::npos &&
+             text.get<std::string>().find("<scxml") != std::string::npos;
+    rapid |= path.find(".mod") != std::string::npos &&
+             text.get<std::string>().find("MODULE") != std::string::npos;
+  }
+  EXPECT_TRUE(scxml);
+  EXPECT_TRUE(rapid);
+
   const json run = WaitDone(s, id);
   EXPECT_EQ(run["status"], "succeeded") << run.dump();
   EXPECT_EQ(run["outcome"], "succeeded");
@@ -216,7 +232,8 @@ TEST(ServerTest, ErrorsAreJsonNamingTheirField) {
   EXPECT_EQ(wrong.Header("Allow"), "GET, POST");
   ExpectError(Call(s, "PUT", "/runs/r1"), 405, "method");
   ExpectError(Call(s, "GET", "/generate"), 405, "method");
-  ExpectError(Call(s, "POST", "/generate", "{}"), 501, "");
+  ExpectError(Call(s, "POST", "/generate", "{}"), 400, "project");
+  ExpectError(Call(s, "POST", "/generate", json{{"project", "nope"}}.dump()), 400, "project");
 
   ExpectError(Call(s, "POST", "/runs", "{not json"), 400, "body", "invalid JSON");
   ExpectError(Call(s, "POST", "/runs", "[1, 2]"), 400, "body");
