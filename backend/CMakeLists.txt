@@ -22,6 +22,12 @@ fc_module(fc_skills skills PUBLIC fc_control fc_estimation fc_sim tinyxml2::tiny
 find_package(SQLite3 REQUIRED)
 fc_module(fc_library library PUBLIC fc_skills SQLite::SQLite3)
 fc_module(fc_codegen codegen PUBLIC fc_skills tinyxml2::tinyxml2)
+# The renderer (MuJoCo's visualisation through OSMesa, PNG by libpng; no Qt): a library of
+# its own, first on the command's link line (STACK-NOTES "Rendering").
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+fc_module(fc_render render PUBLIC fc_sim PRIVATE PkgConfig::OSMESA PNG::PNG)
 # The service's HTTP API (QtHttpServer, only here) with its OpenAPI document embedded: the
 # generated header is rewritten when openapi.json changes (a configure dependency).
 find_package(Qt6 REQUIRED COMPONENTS HttpServer)
@@ -35,11 +41,11 @@ file(GLOB FC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
 if(FC_CLI_SOURCES)
   add_executable(forcecell ${FC_CLI_SOURCES})
   fc_target_defaults(forcecell)
-  target_link_libraries(forcecell PRIVATE fc_service fc_library fc_codegen CLI11::CLI11)
+  target_link_libraries(forcecell PRIVATE fc_render fc_service fc_library fc_codegen CLI11::CLI11)
 endif()
 
 # STYLE.md 5: the core must not link Qt. Checked at configure time.
-foreach(core fc_station fc_control fc_estimation fc_sim fc_skills fc_library fc_codegen)
+foreach(core fc_station fc_control fc_estimation fc_sim fc_skills fc_library fc_codegen fc_render)
   get_target_property(libs ${core} LINK_LIBRARIES)
   get_target_property(ilibs ${core} INTERFACE_LINK_LIBRARIES)
   foreach(l IN LISTS libs ilibs)

@@ -21,6 +21,7 @@
 #include "backend/library/assembly_planner.h"
 #include "backend/library/default_library.h"
 #include "backend/library/station_capabilities.h"
+#include "backend/render/cell_scene.h"
 #include "backend/service/http_client.h"
 #include "backend/service/jobs.h"
 #include "backend/service/run_job.h"
@@ -197,6 +198,28 @@ int PlanCommand(const std::string& station_path, const std::string& out, const s
             << station_path << "\n";
   for (size_t i = 0; i < plan.steps.size(); ++i) std::cout << "  " << i + 1 << ". " << plan.steps[i] << "\n";
   std::cout << "project: " << dir << " (forcecell run " << dir << " --out ...)\n";
+  return kExitOk;
+}
+
+// `forcecell render PROJECT --out FILE.png`: the project's cell at its initial configuration,
+// after the parts have settled (SimCellData::Start), rendered by OSMesa (backend/render).
+int RenderCommand(const std::string& project_path, const std::string& out, const std::string& view,
+                  int width, int height, const std::vector<std::string>& frames,
+                  const std::string& highlight) {
+  const fc::Project project = fc::LoadProject(project_path);
+  fc::render::SnapshotOptions o;
+  if (!fc::render::ParseNamedView(view, &o.view))
+    throw fc::InputError("command line", 0, "--view", "expected iso, front, top or side");
+  o.width = width;
+  o.height = height;
+  o.frames = frames;
+  o.highlight = highlight;
+  const auto cell = fc::SimCell::Create(project.station);
+  fc::SimCellData data(cell, 1);
+  data.Start();
+  fc::render::Renderer renderer(width, height);
+  fc::render::WritePng(fc::render::RenderSnapshot(&renderer, &data, o), out);
+  std::cout << project.name << ": " << view << " view, " << width << "x" << height << " -> " << out << "\n";
   return kExitOk;
 }
 
@@ -429,6 +452,21 @@ int main(int argc, char** argv) {
   plan->add_option("--name", plan_name, "Project name (default: the folder's name)");
   plan->add_option("--library", plan_library, "Skill library (default: the user's library)");
 
+  std::string render_project, render_out, render_view = "iso", render_highlight;
+  int render_width = 1280, render_height = 720;
+  std::vector<std::string> render_frames;
+  CLI::App* render = app.add_subcommand(
+      "render", "Render the project's cell at its initial configuration to a PNG (OSMesa)");
+  render->add_option("PROJECT", render_project, "Project folder (or its project.xml)")->required();
+  render->add_option("--out", render_out, "PNG file to write")->required();
+  render->add_option("--view", render_view, "iso | front | top | side")
+      ->check(CLI::IsMember({"iso", "front", "top", "side"}));
+  render->add_option("--width", render_width, "Image width [px]")->check(CLI::Range(16, 8192));
+  render->add_option("--height", render_height, "Image height [px]")->check(CLI::Range(16, 8192));
+  render->add_option("--frames", render_frames, "Station frames drawn as RGB = xyz axes (f1,f2; world)")
+      ->delimiter(',');
+  render->add_option("--highlight", render_highlight, "A part, fixture or robot link drawn highlighted");
+
   std::string skill_file;
   CLI::App* skill = app.add_subcommand("skill", "Skill specification tools");
   skill->require_subcommand(1);
@@ -485,6 +523,9 @@ int main(int argc, char** argv) {
     if (generate->parsed()) return GenerateCommand(gen_project, gen_out);
     if (plan->parsed()) return PlanCommand(plan_station, plan_out, plan_name, plan_library);
     if (validate->parsed()) return ValidateCommand(skill_file);
+    if (render->parsed())
+      return RenderCommand(render_project, render_out, render_view, render_width, render_height,
+                           render_frames, render_highlight);
     for (CLI::App* s : {lib_list, lib_search, lib_show, lib_import, lib_export, lib_add})
       if (s->parsed()) return LibraryCommand(s, la);
   } catch (const fc::InputError& e) {

@@ -110,20 +110,25 @@ SkillLibrary::SkillLibrary(const std::string& path) : db_(path) { MigrateLibrary
 
 std::vector<SkillRecord> SkillLibrary::Query(const std::string& where_sql,
                                              const std::function<void(sql::Statement&)>& bind,
-                                             const std::string& order_sql) {
+                                             const std::string& order_sql,
+                                             const std::function<bool(const SkillRecord&)>& keep) {
   sql::Statement s(db_, std::string("SELECT ") + kColumns + " FROM skills s " + where_sql + " " +
                             order_sql);
   if (bind) bind(s);
   std::vector<SkillRecord> out;
-  while (s.Step()) out.push_back(ReadRow(s));
-  for (SkillRecord& r : out) LoadParameters(&r);
+  while (s.Step()) {
+    SkillRecord r = ReadRow(s);
+    if (!keep || keep(r)) out.push_back(std::move(r));
+  }
+  sql::Statement params(db_,
+                        "SELECT name, type, unit, default_value, min_value, max_value, visibility, "
+                        "description FROM parameters WHERE skill_id = ? ORDER BY position");
+  for (SkillRecord& r : out) LoadParameters(params, &r);
   return out;
 }
 
-void SkillLibrary::LoadParameters(SkillRecord* r) {
-  sql::Statement s(db_,
-                   "SELECT name, type, unit, default_value, min_value, max_value, visibility, "
-                   "description FROM parameters WHERE skill_id = ? ORDER BY position");
+void SkillLibrary::LoadParameters(sql::Statement& s, SkillRecord* r) {
+  s.Reset();
   s.Bind(1, r->id);
   r->parameters.clear();
   while (s.Step()) {
@@ -243,10 +248,8 @@ std::vector<SkillRecord> SkillLibrary::SearchText(const std::string& query) {
 }
 
 std::vector<SkillRecord> SkillLibrary::RunnableOn(const StationCapabilities& station) {
-  std::vector<SkillRecord> out;
-  for (SkillRecord& r : List())
-    if (CanRun(station, r.requirements)) out.push_back(std::move(r));
-  return out;
+  return Query(std::string("WHERE ") + kLatest, nullptr, "ORDER BY s.name, s.version",
+               [&](const SkillRecord& r) { return CanRun(station, r.requirements); });
 }
 
 std::vector<SkillRecord> SkillLibrary::WithParameter(const std::string& parameter) {

@@ -105,11 +105,14 @@ class SkillLibrary {
   sql::Database& db() { return db_; }
 
  private:
+  // Rows of the query; `keep` (when given) drops rows before their parameters are read.
   std::vector<SkillRecord> Query(const std::string& where_sql,
                                  const std::function<void(sql::Statement&)>& bind,
-                                 const std::string& order_sql = "ORDER BY s.name, s.version");
+                                 const std::string& order_sql = "ORDER BY s.name, s.version",
+                                 const std::function<bool(const SkillRecord&)>& keep = {});
   int64_t Insert(const SkillRecord& r);
-  void LoadParameters(SkillRecord* r);
+  // Reads r's parameters with `s`, the prepared parameter query (reset and re-bound here).
+  void LoadParameters(sql::Statement& s, SkillRecord* r);
 
   sql::Database db_;
 };
