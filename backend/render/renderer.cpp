@@ -258,6 +258,8 @@ void Renderer::EnsureContext(const mjModel* m) {
   sized.vis.global.offheight = height_;
   sized.vis.quality.offsamples = 4;
   sized.vis.quality.shadowsize = 4096;
+  sized.vis.quality.numslices = 20;  // cylinders and capsules: the robot is made of them
+  sized.vis.quality.numstacks = 8;
   mjv_makeScene(m, &scene_, kMaxGeom);
   mjr_makeContext(&sized, &context_, width_ >= 1000 ? mjFONTSCALE_150 : mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
