@@ -26,10 +26,7 @@
 
 namespace fc {
 
-namespace {
-
-// Text only renders with a QGuiApplication; a headless process gets one on the offscreen
-// platform, kept for the life of the process (argc/argv must outlive it).
+// argc/argv must outlive the application: statics.
 void EnsureGuiApplication() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -57,6 +54,8 @@ void EnsureGuiApplication() {
         "QCoreApplication (create a QGuiApplication on the offscreen platform instead)");
   }
 }
+
+namespace {
 
 QColor Rgb(uint32_t rgb) { return QColor::fromRgb(0xff000000u | (rgb & 0xffffffu)); }
 

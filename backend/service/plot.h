@@ -12,6 +12,12 @@
 
 namespace fc {
 
+// Text only renders with a QGuiApplication: makes one on the offscreen platform (with a
+// private XDG_RUNTIME_DIR) when the process has none, kept for the life of the process. The
+// plots call it; so does the service before its HTTP thread starts. Throws when the process
+// made a plain QCoreApplication.
+void EnsureGuiApplication();
+
 struct PlotSeries {
   std::string label;                 // legend text, e.g. "F_z"
   std::vector<double> t;             // [s]

@@ -29,6 +29,7 @@
 #include "backend/library/library_bundle.h"
 #include "backend/library/skill_library.h"
 #include "backend/service/jobs.h"
+#include "backend/service/plot.h"
 #include "backend/service/routes.h"
 #include "backend/service/run_job.h"
 #include "backend/skills/executor.h"
@@ -69,27 +70,6 @@ std::string ReadTokenFile(const std::string& path) {
 }
 
 namespace {
-
-// Text rendering in the report plots needs a QGuiApplication (plot.cpp makes one the same
-// way when none exists); the service makes it first, on the offscreen platform.
-void EnsureApplication() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    if (QCoreApplication::instance() != nullptr) return;
-    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    if (!qEnvironmentVariableIsSet("XDG_RUNTIME_DIR")) {
-      const fs::path dir = fs::temp_directory_path() / ("forcecell-runtime-" + std::to_string(::getuid()));
-      std::error_code ec;
-      fs::create_directories(dir, ec);
-      fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace, ec);
-      if (!ec) qputenv("XDG_RUNTIME_DIR", QByteArray::fromStdString(dir.string()));
-    }
-    static int argc = 1;
-    static char arg0[] = "forcecell";
-    static char* argv[] = {arg0, nullptr};
-    new QGuiApplication(argc, argv);  // never deleted, as in plot.cpp
-  });
-}
 
 // An HTTP error a handler throws: it becomes {"error": message, "field": field}.
 struct HttpError {
@@ -776,7 +756,7 @@ Reply Server::Impl::ExportLibrary(const QHttpServerRequest& req) {
 
 uint16_t Server::Impl::Start() {
   FC_DEMAND(!started_);
-  EnsureApplication();
+  EnsureGuiApplication();  // the report plots paint text
   // --listen HOST:PORT
   const size_t colon = o_.listen.rfind(':');
   if (colon == std::string::npos)

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "backend/service/http_client.h"
+#include "tests/support/http_json.h"
 
 namespace fc {
 namespace {
@@ -40,14 +41,7 @@ bool Done(const std::string& status) {
   return status == "succeeded" || status == "failed" || status == "cancelled";
 }
 
-json Json(const HttpResponse& r) {
-  try {
-    return json::parse(r.body);
-  } catch (const json::exception& e) {
-    ADD_FAILURE() << "not JSON (" << e.what() << "): " << r.body;
-    return json::object();
-  }
-}
+using fc::test::Json;
 
 // True when a TCP connection to 127.0.0.1:port is accepted.
 bool Accepts(uint16_t port) {

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "backend/service/http_client.h"
+#include "tests/support/http_json.h"
 #include "backend/service/jobs.h"
 #include "backend/service/routes.h"
 #include "backend/skills/program.h"
@@ -64,14 +65,7 @@ HttpResponse Call(const Server& s, const std::string& method, const std::string&
   return HttpRequest(url, method, path, body, headers);
 }
 
-json Json(const HttpResponse& r) {
-  try {
-    return json::parse(r.body);
-  } catch (const json::exception& e) {
-    ADD_FAILURE() << "not JSON (" << e.what() << "): " << r.body;
-    return json::object();
-  }
-}
+using fc::test::Json;
 
 // An error answer: status, JSON {"error", "field"} with the field named.
 void ExpectError(const HttpResponse& r, int status, const std::string& field,
