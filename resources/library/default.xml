@@ -120,39 +120,41 @@
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
   <skill name="check_orientation" version="1">
-    <description>Check whether the yellow case sits the right way round (thesis 3.3, "Check orientation of yellow case", Fig. 3.18): in contact with the fixture, move in +y; a contact force means the right orientation, 4 mm without one means it is turned 180 degrees (the skill fails with that reason). No stock project runs it yet.</description>
+    <description>Check whether the yellow case must be turned 180 degrees (thesis 3.3, "Check orientation of yellow case", Fig. 3.18): set the case down on the fixture's grooved plate until the sensor feels it, then slide it in +y pressing lightly; a force against the slide means the peg is at the corner with the largest x and y (the skill ends in state peg-at-max), a free 8 mm means the smallest (peg-at-min). Runs in projects/check-orientation-yumi.</description>
     <requires robots="yumi" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="probe_speed" type="double" unit="mm/s" default="4" min="1" max="20" visibility="basic" description="speed of the +y probe"/>
-    <parameter name="probe_distance" type="double" unit="mm" default="4" min="1" max="20" visibility="basic" description="travel without contact that means the case is turned 180 degrees"/>
-    <parameter name="contact_threshold" type="double" unit="N" default="2" min="0.5" max="10" visibility="basic" description="force against the probe that means the peg is in the +x +y corner"/>
+    <parameter name="set_down_speed" type="double" unit="mm/s" default="10" min="2" max="30" visibility="basic" description="speed of the search down onto the plate"/>
+    <parameter name="slide_speed" type="double" unit="mm/s" default="8" min="2" max="20" visibility="basic" description="speed of the +y slide"/>
+    <parameter name="probe_distance" type="double" unit="mm" default="8" min="2" max="20" visibility="basic" description="travel without a force that means the peg is at the smallest corner"/>
+    <parameter name="contact_threshold" type="double" unit="N" default="3" min="1" max="10" visibility="expert" description="force against the slide that means the peg met the groove's end"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
-<!-- Check the orientation of the yellow case (thesis 3.3, Fig. 3.18): the case is put in
-     contact with the fixture and moved in +y. A force against the motion means its small
-     peg is in the corner with the largest x and y: the case is the right way round. Moving
-     4 mm without a force means the peg is in the other corner: the case is turned 180
-     degrees, and the skill fails with that reason so the program can turn it. f1: the
-     fixture's pocket corner at its floor; forces are those on the robot side, in f1. -->
+<!-- Check orientation (thesis 3.3): set the case down on the plate until the sensor feels it,
+     then, pressing lightly, slide it in +y. The groove under the peg's +x place ends 5 mm
+     ahead: a force against the slide means the peg is at the corner with the largest x and y;
+     a free 8 mm means the smallest. f1: the plate's top; forces: robot side, in f1. -->
 <skill version="1" name="check_orientation" force_limit="30">
-  <description>Find out whether the yellow case sits the right way round in its fixture.</description>
-  <frame id="f1" xyz="0.38 0 0.035" rpy_deg="0 0 0"/>
+  <description>Tell which way round a symmetric-looking case lies from a guarded slide.</description>
+  <frame id="f1" xyz="0.4 0 0.04" rpy_deg="0 0 0"/>
   <tool id="tcp" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
   <impedance id="press" M="10" D="300"/>
-  <state id="down" frame="f1" tool="tcp" timeout="2">
-    <velocity dir="z" value="-5" unit="mm/s"/>
-    <transition to="y-probe"><force dir="z" ge="2" unit="N"/></transition>
+
+  <state id="set-down" frame="f1" tool="tcp" timeout="3">
+    <velocity dir="z" value="-10" unit="mm/s"/>
+    <transition to="slide"><force dir="z" ge="3" unit="N"/></transition>
   </state>
-  <state id="y-probe" frame="f1" tool="tcp" timeout="3">
-    <velocity dir="y" value="4" unit="mm/s"/>
-    <force dir="z" value="1" unit="N" impedance="press"/>
-    <transition to="relax"><force dir="y" le="-2" unit="N"/></transition>
-    <transition to="fail" reason="no contact within 4 mm in +y: the case is turned 180 degrees">
-      <travel dir="y" ge="4" unit="mm"/>
-    </transition>
+  <state id="slide" frame="f1" tool="tcp" timeout="3">
+    <force dir="z" value="2" unit="N" impedance="press"/>
+    <velocity dir="y" value="8" unit="mm/s"/>
+    <transition to="peg-at-max"><force dir="y" le="-3" unit="N"/></transition>
+    <transition to="peg-at-min"><travel dir="y" ge="8" unit="mm"/></transition>
   </state>
-  <state id="relax" frame="f1" tool="tcp" timeout="1">
-    <force dir="z" value="0.3" unit="N" impedance="press"/>
-    <force dir="y" value="0" unit="N" impedance="press"/>
-    <transition to="done"><time ge="0.15" unit="s"/></transition>
+  <!-- the verdict is the state the skill ends in; both let the press go -->
+  <state id="peg-at-max" frame="f1" tool="tcp" timeout="1">
+    <force dir="z" value="0.5" unit="N" impedance="press"/>
+    <transition to="done"><time ge="0.1" unit="s"/></transition>
+  </state>
+  <state id="peg-at-min" frame="f1" tool="tcp" timeout="1">
+    <force dir="z" value="0.5" unit="N" impedance="press"/>
+    <transition to="done"><time ge="0.1" unit="s"/></transition>
   </state>
 </skill>
 ]]></specification>
