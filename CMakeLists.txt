@@ -35,6 +35,7 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/forcecell/vers
 
 add_subdirectory(station)
 add_subdirectory(backend)
+add_subdirectory(app)
 
 if(FORCECELL_BUILD_TESTS)
   enable_testing()

@@ -47,3 +47,18 @@ if(FORCECELL_BUILD_BENCH)
     target_compile_definitions(${n} PRIVATE FC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()
+
+# tests/gui: forcecell-studio's document, models and widgets under Qt's offscreen platform.
+file(GLOB gui_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp)
+if(gui_test_srcs AND TARGET fc_studio)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(fc_gui_tests ${gui_test_srcs})
+  fc_target_defaults(fc_gui_tests)
+  target_link_libraries(fc_gui_tests PRIVATE fc_studio Qt6::Test GTest::gtest GTest::gtest_main)
+  target_compile_definitions(fc_gui_tests PRIVATE FC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FC_GUI_ARTIFACT_DIR="${PROJECT_BINARY_DIR}/test-artifacts/gui"
+    FC_STUDIO_PATH="$<TARGET_FILE:forcecell-studio>")
+  add_dependencies(fc_gui_tests forcecell-studio)
+  gtest_discover_tests(fc_gui_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()

@@ -1,0 +1,14 @@
+# forcecell-studio: Qt Widgets over the backend API (STYLE.md 5). fc_studio holds the
+# document, item models and widgets (tests link it); the executable is main.cpp only.
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+set(CMAKE_AUTOMOC ON)
+add_library(fc_studio STATIC
+  studio_document.cpp station_tree_model.cpp property_panel.cpp viewport.cpp main_window.cpp
+  studio_document.h station_tree_model.h property_panel.h viewport.h main_window.h)
+fc_target_defaults(fc_studio)
+# fc_render first on the link line (STACK-NOTES "Rendering": OSMesa before Qt's libOpenGL)
+target_link_libraries(fc_studio PUBLIC fc_render fc_sim fc_station tinyxml2::tinyxml2 Qt6::Widgets)
+
+add_executable(forcecell-studio main.cpp)
+fc_target_defaults(forcecell-studio)
+target_link_libraries(forcecell-studio PRIVATE fc_studio)

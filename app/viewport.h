@@ -1,0 +1,104 @@
+#pragma once
+// The 3D viewport: the cell rendered by fc::render::Renderer (OSMesa/EGL llvmpipe, never a
+// QOpenGLWidget: Qt's offscreen platform has no GL) into a QImage this widget paints. The
+// scene is the document's station compiled into a SimCell, settled by SimCellData::Start,
+// rebuilt when the document changes. It re-renders only when the camera, the selection, the
+// size or the document changed.
+//
+// Mouse: left-drag orbits, right- or middle-drag pans, the wheel zooms, a left click picks
+// (the body under the pixel -> its part, fixture, sensor or robot). Station frames are drawn
+// as RGB = xyz arrows; the selected part or fixture is highlighted, a selected frame drawn
+// larger.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <QImage>
+#include <QPoint>
+#include <QWidget>
+
+#include "app/station_tree_model.h"
+#include "backend/render/renderer.h"
+#include "backend/sim/sim_cell.h"
+
+namespace fc::studio {
+
+class StudioDocument;
+
+// The world point under pixel (x, y) (top-left origin, pixel centres at +0.5) seen by
+// `camera` in an image of width x height: a ray cast into the model in the state of `d`
+// (mj_ray over the visible geom groups, the table plane included). nullopt when the ray
+// hits nothing; `body` (optional) gets the body hit.
+std::optional<Vector3> PointUnderPixel(const mjModel* m, const mjData* d,
+                                       const render::OrbitCamera& camera, int width, int height,
+                                       double x, double y, int* body = nullptr);
+
+// The station item a MuJoCo body of the cell belongs to (part, fixture, sensor, robot);
+// kNone for the world and unknown bodies.
+ItemRef ItemOfBody(const SimCell& cell, const mjModel* m, int body);
+
+class Viewport : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit Viewport(StudioDocument* doc, QWidget* parent = nullptr);
+  ~Viewport() override;
+
+  void SetView(render::NamedView view);
+  void SetSelection(const ItemRef& item);
+  const render::OrbitCamera& camera() const { return camera_; }
+  void SetCamera(const render::OrbitCamera& camera);
+
+  // Renders now if anything changed (paintEvent does the same); the last image.
+  const QImage& RenderNow();
+  int render_count() const { return render_count_; }
+  // The scene (null while the station cannot be simulated; scene_error() says why).
+  const SimCellData* data() const { return data_.get(); }
+  const render::Renderer* renderer() const { return renderer_.get(); }
+  const std::string& scene_error() const { return scene_error_; }
+
+  // What a click at widget pixel (x, y) picks (as mouseReleaseEvent does).
+  ItemRef PickAt(int x, int y);
+  // The world point under widget pixel (x, y), if any.
+  std::optional<Vector3> PointAt(int x, int y, int* body = nullptr) const;
+  // Emits cursorInfo for widget pixel (x, y) (what a mouse move there shows).
+  void ReportCursor(int x, int y);
+
+ signals:
+  void picked(const fc::studio::ItemRef& item);
+  // Text for the status bar: the world point under the cursor, in mm.
+  void cursorInfo(const QString& text);
+  void log(const QString& text, bool error);
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void resizeEvent(QResizeEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+  void keyPressEvent(QKeyEvent*) override;
+
+ private:
+  void RebuildScene();
+  void Invalidate();
+
+  StudioDocument* doc_;
+  std::shared_ptr<const SimCell> cell_;
+  std::unique_ptr<SimCellData> data_;
+  std::unique_ptr<render::Renderer> renderer_;
+  render::OrbitCamera camera_;
+  render::NamedView view_ = render::NamedView::kIso;
+  bool camera_set_ = false;
+  ItemRef selection_;
+  QImage image_;
+  bool stale_ = true;
+  int render_count_ = 0;
+  std::string scene_error_;
+  QPoint press_pos_, last_pos_;
+  Qt::MouseButton press_button_ = Qt::NoButton;
+  bool dragged_ = false;
+};
+
+}  // namespace fc::studio

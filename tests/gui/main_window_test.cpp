@@ -1,0 +1,293 @@
+// forcecell-studio's main window under Qt's offscreen platform: the station tree, editing in
+// the property panel by key clicks (undo, redo, refusals), picking in the viewport and
+// screenshots (written as test artifacts, checked not blank).
+
+#include "app/main_window.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include <unistd.h>
+
+#include <QLineEdit>
+#include <QMouseEvent>
+#include <QWheelEvent>
+#include <QTest>
+#include <QTreeView>
+#include <gtest/gtest.h>
+
+#include "app/property_panel.h"
+#include "app/viewport.h"
+#include "gui_test_env.h"
+
+namespace fc::studio {
+namespace {
+namespace fs = std::filesystem;
+
+const QString kBox = QString(FC_SOURCE_DIR) + "/projects/box-in-fixture";
+
+const FrameSpec& Frame(StudioDocument* d, const std::string& name) {
+  for (const FrameSpec& f : d->spec().frames)
+    if (f.name == name) return f;
+  throw std::runtime_error("no frame " + name);
+}
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    testing::App();
+    w = std::make_unique<MainWindow>(/*use_settings=*/false, /*interactive=*/false);
+    w->resize(1600, 1000);
+    const EditResult r = w->OpenProject(kBox);
+    ASSERT_TRUE(r.ok) << r.message;
+    w->show();
+    QApplication::processEvents();
+  }
+  void Type(const QString& field, const QString& text) {
+    QLineEdit* e = w->properties()->field(field);
+    ASSERT_NE(e, nullptr) << field.toStdString();
+    e->setFocus();
+    e->selectAll();
+    QTest::keyClick(e, Qt::Key_Backspace);
+    QTest::keyClicks(e, text);
+    QTest::keyClick(e, Qt::Key_Return);
+  }
+  std::unique_ptr<MainWindow> w;
+};
+
+TEST_F(MainWindowTest, TreeShowsTheStation) {
+  StationTreeModel* m = w->tree_model();
+  auto names = [&](ItemKind k) {
+    std::set<std::string> s;
+    for (const ItemRef& r : m->Items(k)) s.insert(r.name);
+    return s;
+  };
+  EXPECT_EQ(names(ItemKind::kPart), std::set<std::string>{"gray_box"});
+  EXPECT_EQ(names(ItemKind::kFixture), (std::set<std::string>{"corner_fixture", "tray"}));
+  EXPECT_EQ(names(ItemKind::kFrame),
+            (std::set<std::string>{"fixture_corner", "box_corner", "box_grasp", "box_above", "fixture_approach",
+                                   "fixture_above", "fixture_retract"}));
+  EXPECT_EQ(names(ItemKind::kRobot), std::set<std::string>{"yumi"});
+  EXPECT_EQ(names(ItemKind::kArm), (std::set<std::string>{"yumi/left", "yumi/right"}));
+  EXPECT_EQ(names(ItemKind::kSensor), std::set<std::string>{"table_ft"});
+  EXPECT_EQ(names(ItemKind::kTool), std::set<std::string>{"gripper_left"});
+  // frames hang under what they are attached to
+  const QModelIndex grasp = m->IndexOf({ItemKind::kFrame, "box_grasp"});
+  ASSERT_TRUE(grasp.isValid());
+  EXPECT_EQ(m->RefAt(grasp.parent()), (ItemRef{ItemKind::kPart, "gray_box"}));
+  const QModelIndex approach = m->IndexOf({ItemKind::kFrame, "fixture_approach"});
+  EXPECT_EQ(m->RefAt(approach.parent()), (ItemRef{ItemKind::kFrame, "fixture_corner"}));
+  EXPECT_EQ(m->RefAt(approach.parent().parent()), (ItemRef{ItemKind::kFixture, "corner_fixture"}));
+  EXPECT_EQ(m->data(m->index(0, 0)).toString(), "Robots");
+  EXPECT_TRUE(w->windowTitle().startsWith("box-in-fixture")) << w->windowTitle().toStdString();
+}
+
+TEST_F(MainWindowTest, EditFrameXInThePanelUndoRedo) {
+  w->SelectItem({ItemKind::kFrame, "fixture_corner"});
+  QLineEdit* x = w->properties()->field("x");
+  EXPECT_EQ(x->text(), "40");   // 0.04 m, shown in mm
+  EXPECT_FALSE(w->isWindowModified());
+  Type("x", "55.5");
+  EXPECT_DOUBLE_EQ(Frame(w->document(), "fixture_corner").X_AF.translation().x(), 0.0555);
+  EXPECT_DOUBLE_EQ(Frame(w->document(), "fixture_corner").X_AF.translation().y(), -0.04);
+  EXPECT_TRUE(w->isWindowModified());
+  EXPECT_EQ(w->selected(), (ItemRef{ItemKind::kFrame, "fixture_corner"}));  // kept across the rebuild
+  w->document()->undo_stack()->undo();
+  EXPECT_DOUBLE_EQ(Frame(w->document(), "fixture_corner").X_AF.translation().x(), 0.04);
+  EXPECT_EQ(x->text(), "40");
+  EXPECT_FALSE(w->isWindowModified());
+  w->document()->undo_stack()->redo();
+  EXPECT_DOUBLE_EQ(Frame(w->document(), "fixture_corner").X_AF.translation().x(), 0.0555);
+  EXPECT_EQ(x->text(), "55.5");
+  // degrees in the panel, radians inside
+  Type("yaw", "90");
+  EXPECT_NEAR(RotationToRpy(Frame(w->document(), "fixture_corner").X_AF.linear()).z(), M_PI / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(Frame(w->document(), "fixture_corner").X_AF.translation().x(), 0.0555);
+}
+
+TEST_F(MainWindowTest, RenameInThePanelKeepsTheSelection) {
+  w->SelectItem({ItemKind::kFrame, "box_above"});
+  Type("name", "box_high");
+  EXPECT_NO_THROW(Frame(w->document(), "box_high"));
+  EXPECT_EQ(w->selected(), (ItemRef{ItemKind::kFrame, "box_high"}));
+  EXPECT_EQ(w->properties()->field("name")->text(), "box_high");
+}
+
+TEST_F(MainWindowTest, BadInputIsRefusedNamingTheField) {
+  const std::string before = WriteStationSpec(w->document()->spec());
+  w->SelectItem({ItemKind::kFrame, "fixture_corner"});
+  Type("x", "abc");
+  EXPECT_TRUE(w->properties()->last_error().contains("x [mm]")) << w->properties()->last_error().toStdString();
+  EXPECT_TRUE(w->status_message().contains("x [mm]")) << w->status_message().toStdString();
+  EXPECT_TRUE(w->properties()->field("x")->styleSheet().contains("#ffe0e0"));
+  EXPECT_EQ(WriteStationSpec(w->document()->spec()), before);
+
+  Type("attached_to", "nowhere");
+  EXPECT_TRUE(w->status_message().contains("attached_to")) << w->status_message().toStdString();
+  EXPECT_EQ(WriteStationSpec(w->document()->spec()), before);
+
+  w->SelectItem({ItemKind::kPart, "gray_box"});
+  EXPECT_EQ(w->properties()->field("mass")->text(), "0.06");
+  Type("mass", "-2");
+  EXPECT_TRUE(w->status_message().contains("Mass [kg]")) << w->status_message().toStdString();
+  EXPECT_TRUE(w->properties()->field("mass")->styleSheet().contains("#ffe0e0"));
+  Type("mass", "heavy");
+  EXPECT_TRUE(w->status_message().contains("Mass [kg]"));
+  {
+    const fs::path dir = FC_GUI_ARTIFACT_DIR;
+    fs::create_directories(dir);
+    const std::string path = (dir / "main_window_refused.png").string();
+    ASSERT_TRUE(w->grab().save(QString::fromStdString(path)));
+    std::cout << "screenshot: " << path << "\n";
+  }
+  EXPECT_EQ(WriteStationSpec(w->document()->spec()), before);
+  EXPECT_FALSE(w->isWindowModified());
+  EXPECT_EQ(w->document()->undo_stack()->count(), 0);
+
+  Type("mass", "0.5");   // a good value clears the error
+  EXPECT_DOUBLE_EQ(w->document()->spec().parts[0].mass, 0.5);
+  EXPECT_TRUE(w->properties()->last_error().isEmpty());
+}
+
+TEST_F(MainWindowTest, PickingAPartSelectsItInTheTree) {
+  Viewport* v = w->viewport();
+  v->RenderNow();
+  ASSERT_NE(v->data(), nullptr) << v->scene_error();
+  for (const std::string name : {"gray_box", "corner_fixture"}) {
+    const SimCell& cell = v->data()->cell();
+    const bool part = name == "gray_box";
+    const int body = part ? cell.FindPartBody(name) : cell.FindFixtureBody(name);
+    ASSERT_GE(body, 0);
+    const mjData* d = v->data()->mj();
+    Vector3 p_W(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+    if (!part) p_W += Vector3(0.0, 0.0, 0.008);   // the top of its plate
+    double x = 0, y = 0;
+    ASSERT_TRUE(v->renderer()->Project(p_W, &x, &y));
+    ASSERT_GT(x, 0);
+    ASSERT_LT(x, v->width());
+    ASSERT_GT(y, 0);
+    ASSERT_LT(y, v->height());
+    QTest::mouseClick(v, Qt::LeftButton, {}, QPoint(static_cast<int>(x), static_cast<int>(y)));
+    const ItemRef want{part ? ItemKind::kPart : ItemKind::kFixture, name};
+    EXPECT_EQ(w->selected(), want) << name;
+    EXPECT_EQ(w->tree_model()->RefAt(w->tree()->currentIndex()), want) << name;
+    EXPECT_EQ(w->properties()->item(), want);
+    // the point under the cursor lies on that body, and projects back to the pixel
+    int hit = -1;
+    const std::optional<Vector3> q = v->PointAt(static_cast<int>(x), static_cast<int>(y), &hit);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_EQ(ItemOfBody(cell, v->data()->mj_model(), hit), want);
+    EXPECT_LT((*q - p_W).norm(), 0.04);
+    double qx = 0, qy = 0;
+    ASSERT_TRUE(v->renderer()->Project(*q, &qx, &qy));
+    EXPECT_NEAR(qx, std::floor(x) + 0.5, 0.05);
+    EXPECT_NEAR(qy, std::floor(y) + 0.5, 0.05);
+  }
+  // a click on the background clears the selection
+  QTest::mouseClick(v, Qt::LeftButton, {}, QPoint(5, v->height() - 5));
+  EXPECT_FALSE(w->selected().Valid());
+}
+
+TEST_F(MainWindowTest, RendersOnlyOnChange) {
+  Viewport* v = w->viewport();
+  v->RenderNow();
+  const int n = v->render_count();
+  v->RenderNow();
+  QApplication::processEvents();
+  EXPECT_EQ(v->render_count(), n);
+  w->SelectItem({ItemKind::kPart, "gray_box"});
+  v->RenderNow();
+  EXPECT_EQ(v->render_count(), n + 1);
+  w->SetView(render::NamedView::kTop);
+  v->RenderNow();
+  EXPECT_EQ(v->render_count(), n + 2);
+  ASSERT_TRUE(w->document()->SetPartMass("gray_box", 0.2).ok);
+  v->RenderNow();
+  EXPECT_EQ(v->render_count(), n + 3);
+  v->RenderNow();
+  EXPECT_EQ(v->render_count(), n + 3);
+}
+
+TEST_F(MainWindowTest, MouseAndKeysMoveTheCamera) {
+  Viewport* v = w->viewport();
+  const render::OrbitCamera c0 = v->camera();
+  const QPoint mid(v->width() / 2, v->height() / 2);
+  QTest::mousePress(v, Qt::LeftButton, {}, mid);
+  QMouseEvent move(QEvent::MouseMove, QPointF(mid + QPoint(80, 0)), v->mapToGlobal(QPointF(mid + QPoint(80, 0))),
+                   Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(v, &move);
+  QTest::mouseRelease(v, Qt::LeftButton, {}, mid + QPoint(80, 0));
+  EXPECT_NE(v->camera().azimuth_deg, c0.azimuth_deg);        // orbit
+  EXPECT_FALSE(w->selected().Valid());                      // a drag is no pick
+  const render::OrbitCamera c1 = v->camera();
+  QTest::mousePress(v, Qt::RightButton, {}, mid);
+  QMouseEvent pan(QEvent::MouseMove, QPointF(mid + QPoint(0, 50)), v->mapToGlobal(QPointF(mid + QPoint(0, 50))),
+                  Qt::NoButton, Qt::RightButton, Qt::NoModifier);
+  QApplication::sendEvent(v, &pan);
+  QTest::mouseRelease(v, Qt::RightButton, {}, mid + QPoint(0, 50));
+  EXPECT_GT((v->camera().lookat - c1.lookat).norm(), 1e-3);  // pan
+  EXPECT_DOUBLE_EQ(v->camera().azimuth_deg, c1.azimuth_deg);
+  QWheelEvent wheel(QPointF(mid), v->mapToGlobal(QPointF(mid)), {}, QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QApplication::sendEvent(v, &wheel);
+  EXPECT_LT(v->camera().distance, c1.distance);              // zoom in
+  QTest::keyClick(v, Qt::Key_2);
+  EXPECT_LT(v->camera().elevation_deg, -80.0);               // top view
+  QTest::keyClick(v, Qt::Key_1);
+  EXPECT_GT(v->camera().elevation_deg, -30.0);               // front view
+  // the cursor read-out
+  v->ReportCursor(mid.x(), mid.y());
+  EXPECT_TRUE(w->cursor_text().contains(" mm")) << w->cursor_text().toStdString();
+}
+
+// Distinct colours in a region of an image.
+int Colours(const QImage& img, const QRect& r) {
+  std::set<QRgb> c;
+  for (int y = r.top(); y <= r.bottom(); y += 2)
+    for (int x = r.left(); x <= r.right(); x += 2) c.insert(img.pixel(x, y));
+  return static_cast<int>(c.size());
+}
+
+TEST_F(MainWindowTest, ScreenshotsAreNotBlank) {
+  const fs::path dir = FC_GUI_ARTIFACT_DIR;
+  fs::create_directories(dir);
+  w->SelectItem({ItemKind::kPart, "gray_box"});
+  const QColor bg = w->palette().color(QPalette::Window);
+  for (const auto& [view, name] : {std::pair{render::NamedView::kIso, "iso"}, std::pair{render::NamedView::kFront, "front"},
+                                   std::pair{render::NamedView::kTop, "top"}, std::pair{render::NamedView::kSide, "side"}}) {
+    w->SetView(view);
+    const QImage img = w->grab().toImage();
+    const std::string path = (dir / (std::string("main_window_") + name + ".png")).string();
+    ASSERT_TRUE(img.save(QString::fromStdString(path)));
+    std::cout << "screenshot: " << path << "\n";
+    ASSERT_EQ(img.width(), w->width());
+    EXPECT_GT(Colours(img, img.rect()), 200) << path;
+    const QRect vr(w->viewport()->mapTo(w.get(), QPoint(0, 0)), w->viewport()->size());
+    EXPECT_GT(Colours(img, vr), 100) << path;
+    // the viewport's pixels are mostly not the window background
+    int same = 0, total = 0;
+    for (int y = vr.top(); y <= vr.bottom(); y += 4)
+      for (int x = vr.left(); x <= vr.right(); x += 4, ++total) same += img.pixelColor(x, y) == bg;
+    EXPECT_LT(same, total / 10) << path;
+  }
+}
+
+TEST_F(MainWindowTest, SaveAsFromTheWindow) {
+  const fs::path dir = fs::temp_directory_path() / ("fc_gui_window_save_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  w->SelectItem({ItemKind::kFrame, "box_corner"});
+  Type("z", "-19");
+  ASSERT_TRUE(w->isWindowModified());
+  ASSERT_TRUE(w->SaveProjectAs(QString::fromStdString(dir.string())).ok);
+  EXPECT_FALSE(w->isWindowModified());
+  MainWindow again(false, false);
+  ASSERT_TRUE(again.OpenProject(QString::fromStdString(dir.string())).ok);
+  EXPECT_EQ(WriteStationSpec(again.document()->spec()), WriteStationSpec(w->document()->spec()));
+  EXPECT_DOUBLE_EQ(Frame(again.document(), "box_corner").X_AF.translation().z(), -0.019);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fc::studio

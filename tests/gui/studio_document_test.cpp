@@ -1,0 +1,180 @@
+// The station document without widgets: open, the edit commands (validated, undoable), the
+// atomic save and the open/save round trip.
+
+#include "app/studio_document.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "gui_test_env.h"
+
+namespace fc::studio {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kBox = std::string(FC_SOURCE_DIR) + "/projects/box-in-fixture";
+
+const FrameSpec& Frame(const StudioDocument& d, const std::string& name) {
+  for (const FrameSpec& f : d.spec().frames)
+    if (f.name == name) return f;
+  throw std::runtime_error("no frame " + name);
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("fc_gui_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+class StudioDocumentTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    testing::App();
+    const EditResult r = doc.Open(kBox);
+    ASSERT_TRUE(r.ok) << r.message;
+  }
+  StudioDocument doc;
+};
+
+TEST_F(StudioDocumentTest, OpensAProjectFolder) {
+  EXPECT_EQ(doc.DisplayName(), "box-in-fixture");
+  EXPECT_EQ(fs::path(doc.station_path()).filename(), "station.xml");
+  EXPECT_EQ(doc.spec().parts.size(), 1u);
+  EXPECT_EQ(doc.spec().frames.size(), 7u);
+  EXPECT_FALSE(doc.dirty());
+  ASSERT_NE(doc.model(), nullptr);
+  EXPECT_EQ(doc.model()->robots.size(), 1u);
+}
+
+TEST_F(StudioDocumentTest, OpenRefusesABrokenFileAndKeepsTheDocument) {
+  const fs::path dir = TempDir("broken");
+  fs::create_directories(dir);
+  {
+    std::ofstream(dir / "station.xml") << "<station version=\"1\">\n  <part name=\"p\" mass=\"-1\"/>\n</station>\n";
+  }
+  const EditResult r = doc.Open((dir / "station.xml").string());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("station.xml:2"), std::string::npos) << r.message;
+  EXPECT_EQ(doc.DisplayName(), "box-in-fixture");
+  fs::remove_all(dir);
+}
+
+TEST_F(StudioDocumentTest, MoveFrameUndoRedo) {
+  const Isometry3 X0 = Frame(doc, "fixture_corner").X_AF;
+  Isometry3 X = X0;
+  X.translation().x() = 0.055;
+  ASSERT_TRUE(doc.MoveFrame("fixture_corner", X).ok);
+  EXPECT_DOUBLE_EQ(Frame(doc, "fixture_corner").X_AF.translation().x(), 0.055);
+  EXPECT_TRUE(doc.dirty());
+  doc.undo_stack()->undo();
+  EXPECT_TRUE(Frame(doc, "fixture_corner").X_AF.isApprox(X0));
+  EXPECT_FALSE(doc.dirty());
+  doc.undo_stack()->redo();
+  EXPECT_DOUBLE_EQ(Frame(doc, "fixture_corner").X_AF.translation().x(), 0.055);
+  // the compiled model follows the spec
+  EXPECT_DOUBLE_EQ(doc.model()->FindFrame("fixture_corner")->X_AF.translation().x(), 0.055);
+}
+
+TEST_F(StudioDocumentTest, AddRenameRemoveFrame) {
+  FrameSpec f;
+  f.name = "probe";
+  f.attached_to = "gray_box";
+  f.X_AF.translation() = Vector3(0.0, 0.0, 0.03);
+  ASSERT_TRUE(doc.AddFrame(f).ok);
+  EXPECT_EQ(doc.spec().frames.size(), 8u);
+  // renaming a frame renames its references (frames on it, the assembly graph)
+  ASSERT_TRUE(doc.RenameFrame("fixture_corner", "corner").ok);
+  EXPECT_EQ(Frame(doc, "fixture_approach").attached_to, "corner");
+  EXPECT_EQ(doc.spec().assembly.operations[0].target_frame, "corner");
+  ASSERT_TRUE(doc.RemoveFrame("probe").ok);
+  EXPECT_EQ(doc.spec().frames.size(), 7u);
+  doc.undo_stack()->undo();
+  doc.undo_stack()->undo();
+  EXPECT_EQ(Frame(doc, "fixture_approach").attached_to, "fixture_corner");
+  doc.undo_stack()->undo();
+  EXPECT_EQ(doc.spec().frames.size(), 7u);
+  EXPECT_FALSE(doc.dirty());
+}
+
+TEST_F(StudioDocumentTest, RefusedEditsNameTheFieldAndChangeNothing) {
+  const std::string before = WriteStationSpec(doc.spec());
+  struct Case {
+    EditResult r;
+    std::string field;
+  };
+  FrameSpec dup;
+  dup.name = "box_grasp";
+  const Case cases[] = {
+      {doc.SetPartMass("gray_box", -0.5), "part[gray_box]/@mass"},
+      {doc.SetPartMass("gray_box", 0.0), "part[gray_box]/@mass"},
+      {doc.SetFrameAttachment("box_corner", "nowhere"), "frame[box_corner]/@attached_to"},
+      {doc.RenameFrame("box_corner", "box_grasp"), "frame[box_corner]/@name"},
+      {doc.AddFrame(dup), "frame[box_grasp]/@name"},
+      // fixture_approach and the assembly graph hang on it
+      {doc.RemoveFrame("fixture_corner"), "frame[fixture_approach]/@attached_to"},
+      {doc.MoveFrame("no_such_frame", Isometry3::Identity()), "frame"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_FALSE(c.r.ok);
+    EXPECT_EQ(c.r.field, c.field) << c.r.message;
+    EXPECT_NE(c.r.message.find(c.field), std::string::npos) << c.r.message;
+    EXPECT_NE(c.r.message.find("station.xml"), std::string::npos) << c.r.message;
+  }
+  // a reference problem names the line of the file the station came from
+  EXPECT_NE(cases[5].r.message.find("station.xml:47:"), std::string::npos) << cases[5].r.message;
+  EXPECT_EQ(WriteStationSpec(doc.spec()), before);
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_EQ(doc.undo_stack()->count(), 0);
+}
+
+TEST_F(StudioDocumentTest, PartMassAndFixturePose) {
+  ASSERT_TRUE(doc.SetPartMass("gray_box", 0.25).ok);
+  EXPECT_DOUBLE_EQ(doc.spec().parts[0].mass, 0.25);
+  const Isometry3 X_MF = XyzRpy(Vector3(0.01, -0.02, 0.0), Vector3(0.0, 0.0, 10.0 * M_PI / 180.0));
+  ASSERT_TRUE(doc.SetFixturePose("tray", X_MF).ok);
+  EXPECT_TRUE(doc.model()->FindFixture("tray")->X_MF.isApprox(X_MF));
+  EXPECT_FALSE(doc.SetFixturePose("no_fixture", X_MF).ok);
+  doc.undo_stack()->undo();
+  doc.undo_stack()->undo();
+  EXPECT_DOUBLE_EQ(doc.spec().parts[0].mass, 0.06);
+}
+
+TEST_F(StudioDocumentTest, SaveAsAndReloadGiveTheSameStation) {
+  Isometry3 X = Frame(doc, "box_grasp").X_AF;
+  X.translation().z() = 0.0231;
+  ASSERT_TRUE(doc.MoveFrame("box_grasp", X).ok);
+  ASSERT_TRUE(doc.SetPartMass("gray_box", 0.07).ok);
+  const fs::path dir = TempDir("saveas");
+  const EditResult r = doc.SaveAs(dir.string());
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_TRUE(fs::exists(dir / "project.xml"));      // the project came along
+  EXPECT_TRUE(fs::exists(dir / "skills"));
+  EXPECT_FALSE(fs::exists(dir / "station.xml.tmp"));
+  StudioDocument again;
+  const EditResult r2 = again.Open(dir.string());
+  ASSERT_TRUE(r2.ok) << r2.message;
+  EXPECT_EQ(WriteStationSpec(again.spec()), WriteStationSpec(doc.spec()));
+  EXPECT_DOUBLE_EQ(again.spec().parts[0].mass, 0.07);
+  // Save (in place) again after one more edit: the reload sees it
+  ASSERT_TRUE(doc.SetPartMass("gray_box", 0.08).ok);
+  ASSERT_TRUE(doc.Save().ok);
+  ASSERT_TRUE(again.Open(dir.string()).ok);
+  EXPECT_EQ(WriteStationSpec(again.spec()), WriteStationSpec(doc.spec()));
+  fs::remove_all(dir);
+}
+
+TEST(StudioMath, RotationToRpyInvertsXyzRpy) {
+  for (const Vector3& rpy : {Vector3(0.1, -0.4, 2.5), Vector3(M_PI, 0.0, 0.0), Vector3(-1.0, 1.2, -3.0)}) {
+    const Matrix3 R = XyzRpy(Vector3::Zero(), rpy).linear();
+    EXPECT_TRUE(XyzRpy(Vector3::Zero(), RotationToRpy(R)).linear().isApprox(R, 1e-12));
+  }
+}
+
+}  // namespace
+}  // namespace fc::studio
