@@ -257,7 +257,7 @@ void Renderer::EnsureContext(const mjModel* m) {
   sized.vis.global.offwidth = width_;
   sized.vis.global.offheight = height_;
   sized.vis.quality.offsamples = 4;
-  sized.vis.quality.shadowsize = 4096;
+  sized.vis.quality.shadowsize = 2048;
   sized.vis.quality.numslices = 20;  // cylinders and capsules: the robot is made of them
   sized.vis.quality.numstacks = 8;
   mjv_makeScene(m, &scene_, kMaxGeom);

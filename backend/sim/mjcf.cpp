@@ -225,7 +225,9 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
   const MaterialSpec* table = nullptr;
   for (const MaterialSpec& m : st.spec.materials)
     if (m.name == "table") table = &m;
-  x << "    <geom name=\"table\" type=\"plane\" size=\"2 2 0.01\" rgba=\"0.55 0.5 0.45 1\" "
+  // (A plane's third size is only its rendering grid: 0.25 m squares, not 1 cm ones, which
+  // made the renderer draw 160,000 quads a frame.)
+  x << "    <geom name=\"table\" type=\"plane\" size=\"2 2 0.25\" rgba=\"0.55 0.5 0.45 1\" "
     << kEnvCollision << " "
     << (table ? ContactAttr(*table, dt) : "solref=\"" + Num(2 * dt) + " 1\"") << "/>\n";
 
