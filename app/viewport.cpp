@@ -129,6 +129,9 @@ const QImage& Viewport::RenderNow() {
     return image_;
   }
   render::SceneOptions o;
+  // Shadows cost half the frame on llvmpipe: none while the camera is being dragged (the
+  // frame then meets the 30 ms of issue 5), drawn again when the drag ends.
+  o.shadows = !dragged_;
   std::vector<std::string> frames;
   for (const FrameSpec& f : cell_->station().spec.frames) frames.push_back(f.name);
   try {
@@ -226,7 +229,10 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
     emit picked(PickAt(pos.x(), pos.y()));
   }
   press_button_ = Qt::NoButton;
-  dragged_ = false;
+  if (dragged_) {
+    dragged_ = false;
+    Invalidate();  // with shadows again
+  }
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {

@@ -221,6 +221,19 @@ TEST_F(MainWindowTest, MouseAndKeysMoveTheCamera) {
   QTest::mouseRelease(v, Qt::LeftButton, {}, mid + QPoint(80, 0));
   EXPECT_NE(v->camera().azimuth_deg, c0.azimuth_deg);        // orbit
   EXPECT_FALSE(w->selected().Valid());                      // a drag is no pick
+  {
+    // frames during a drag are drawn without shadows, the one after it with them: they differ
+    QTest::mousePress(v, Qt::LeftButton, {}, mid);
+    QMouseEvent drag(QEvent::MouseMove, QPointF(mid + QPoint(10, 0)),
+                     v->mapToGlobal(QPointF(mid + QPoint(10, 0))), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(v, &drag);
+    const QImage during = v->RenderNow().copy();
+    QTest::mouseRelease(v, Qt::LeftButton, {}, mid + QPoint(10, 0));
+    const QImage after = v->RenderNow().copy();
+    ASSERT_EQ(during.size(), after.size());
+    EXPECT_NE(during, after);
+  }
   const render::OrbitCamera c1 = v->camera();
   QTest::mousePress(v, Qt::RightButton, {}, mid);
   QMouseEvent pan(QEvent::MouseMove, QPointF(mid + QPoint(0, 50)), v->mapToGlobal(QPointF(mid + QPoint(0, 50))),
