@@ -10,14 +10,17 @@ namespace fc {
 
 namespace fs = std::filesystem;
 
-std::string DefaultLibraryPath() {
+std::string UserDataDir(const std::string& option) {
   const char* xdg = std::getenv("XDG_DATA_HOME");
-  if (xdg && *xdg && fs::path(xdg).is_absolute())
-    return (fs::path(xdg) / "forcecell" / "library.db").string();
+  if (xdg && *xdg && fs::path(xdg).is_absolute()) return (fs::path(xdg) / "forcecell").string();
   const char* home = std::getenv("HOME");
   if (!home || !*home)
-    throw InputError("", 0, "HOME", "neither XDG_DATA_HOME nor HOME is set: pass --library PATH");
-  return (fs::path(home) / ".local" / "share" / "forcecell" / "library.db").string();
+    throw InputError("", 0, "HOME", "neither XDG_DATA_HOME nor HOME is set: pass " + option);
+  return (fs::path(home) / ".local" / "share" / "forcecell").string();
+}
+
+std::string DefaultLibraryPath() {
+  return (fs::path(UserDataDir("--library PATH")) / "library.db").string();
 }
 
 std::string DefaultBundlePath() { return ResolvePath("resource:library/default.xml", ""); }

@@ -10,6 +10,11 @@
 
 namespace fc {
 
+// forcecell's folder in the user's data directory: $XDG_DATA_HOME/forcecell (an absolute
+// XDG_DATA_HOME), else ~/.local/share/forcecell. InputError naming `option` (what to pass
+// instead) when neither variable is set.
+std::string UserDataDir(const std::string& option);
+
 std::string DefaultLibraryPath();
 std::string DefaultBundlePath();  // resources/library/default.xml
 

@@ -48,13 +48,7 @@ const std::string& OpenApiDocument() {
 }
 
 std::string DefaultServiceDataDir() {
-  const char* xdg = std::getenv("XDG_DATA_HOME");
-  if (xdg && *xdg && fs::path(xdg).is_absolute())
-    return (fs::path(xdg) / "forcecell" / "service").string();
-  const char* home = std::getenv("HOME");
-  if (!home || !*home)
-    throw InputError("", 0, "HOME", "neither XDG_DATA_HOME nor HOME is set: pass --data DIR");
-  return (fs::path(home) / ".local" / "share" / "forcecell" / "service").string();
+  return (fs::path(UserDataDir("--data DIR")) / "service").string();
 }
 
 std::string ReadTokenFile(const std::string& path) {
