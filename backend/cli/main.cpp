@@ -59,6 +59,11 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
+// The planned sequence of operations (thesis Fig. 6.5), one numbered line each.
+void PrintSequence(const fc::AssemblyPlan& plan) {
+  for (size_t i = 0; i < plan.steps.size(); ++i) std::cout << "  " << i + 1 << ". " << plan.steps[i] << "\n";
+}
+
 // A folder with a station.xml whose <assembly> plans the program and no project.xml is run
 // by planning it first (into OUT/planned, skills from the user's library).
 std::string PlannedIfNeeded(const std::string& path, const std::string& out) {
@@ -71,7 +76,7 @@ std::string PlannedIfNeeded(const std::string& path, const std::string& out) {
   const fc::AssemblyPlan plan = fc::PlanAssembly(station, lib, dir.filename().string());
   const std::string planned = fc::WriteAssemblyPlan(plan, (fs::path(out) / "planned").string());
   std::cout << "planned from the assembly graph: " << planned << "\n";
-  for (size_t i = 0; i < plan.steps.size(); ++i) std::cout << "  " << i + 1 << ". " << plan.steps[i] << "\n";
+  PrintSequence(plan);
   return planned;
 }
 
@@ -196,7 +201,7 @@ int PlanCommand(const std::string& station_path, const std::string& out, const s
   std::cout << project_name << ": " << plan.order.size()
             << (plan.order.size() == 1 ? " operation" : " operations") << " from the assembly graph of "
             << station_path << "\n";
-  for (size_t i = 0; i < plan.steps.size(); ++i) std::cout << "  " << i + 1 << ". " << plan.steps[i] << "\n";
+  PrintSequence(plan);
   std::cout << "project: " << dir << " (forcecell run " << dir << " --out ...)\n";
   return kExitOk;
 }

@@ -488,9 +488,7 @@ void SimCellData::Grip(int arm, const std::string& part) {
   ArmState& s = arms_[arm];
   const int body = part.empty() ? -1 : cell_->FindPartBody(part);
   if (body < 0 && !part.empty()) throw InputError("", 0, "Grip", "no part named '" + part + "'");
-  if (s.weld_eq >= 0) m_->eq_active[s.weld_eq] = 0;
-  s.held_part = -1;
-  s.weld_eq = -1;
+  DropGrasp(&s);
   s.grip_part = body;  // -1: close the fingers on nothing (to push with them)
   s.finger_target = 0.0;
   s.gripping = true;
@@ -499,11 +497,15 @@ void SimCellData::Grip(int arm, const std::string& part) {
     if (name == part) s.weld_eq = eq;
 }
 
+void SimCellData::DropGrasp(ArmState* s) {
+  if (s->weld_eq >= 0) m_->eq_active[s->weld_eq] = 0;
+  s->held_part = -1;
+  s->weld_eq = -1;
+}
+
 void SimCellData::Release(int arm) {
   ArmState& s = arms_[arm];
-  if (s.weld_eq >= 0) m_->eq_active[s.weld_eq] = 0;
-  s.held_part = -1;
-  s.weld_eq = -1;
+  DropGrasp(&s);
   s.gripping = true;   // settles when open
   s.grip_part = -1;
   s.settle_timer = 0.0;
@@ -787,8 +789,7 @@ void SimCellData::ApplyThread(int i) {
       tau += ((at - p_W).cross(f)).dot(axis);
     }
     if (std::abs(tau) > ct.grip_torque) {
-      if (as.weld_eq >= 0) m_->eq_active[as.weld_eq] = 0;
-      as.held_part = -1;
+      DropGrasp(&as);
       ++tr.grip_slips;
     }
   }

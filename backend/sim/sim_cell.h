@@ -261,6 +261,8 @@ class SimCellData {
   void PhysicsSubstep(int substep);
   void Sample();
   void GripperTick(int arm);
+  // The weld of a held part let go (release, a new grip, a grasp slipping off a tight nut).
+  void DropGrasp(ArmState* s);
   void UpdateGravityFeedforward();
 
   std::shared_ptr<const SimCell> cell_;

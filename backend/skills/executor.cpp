@@ -156,7 +156,6 @@ void Run::UpdateEstimators() {
     for (int k = 0; k < cell_->num_arms(); ++k) {
       const CellArm& other = cell_->arm(k);
       if (k == e.arm || other.robot != ca.robot) continue;
-      robot_q_[ca.robot].resize(p_.station.robots[ca.robot].nq);
       const ArmVector& q = data_.ReadArm(k).q;
       for (size_t j = 0; j < other.q_index.size(); ++j) robot_q_[ca.robot][other.q_index[j]] = q[j];
     }
