@@ -26,6 +26,7 @@
 #include "backend/service/jobs.h"
 #include "backend/service/run_job.h"
 #include "backend/service/server.h"
+#include "backend/skills/executor.h"
 #include "backend/skills/program.h"
 #include "backend/skills/skill_spec.h"
 #include "backend/skills/state_machine.h"
@@ -210,7 +211,8 @@ int PlanCommand(const std::string& station_path, const std::string& out, const s
 // after the parts have settled (SimCellData::Start), rendered by OSMesa (backend/render).
 int RenderCommand(const std::string& project_path, const std::string& out, const std::string& view,
                   int width, int height, const std::vector<std::string>& frames,
-                  const std::string& highlight) {
+                  const std::string& highlight, const std::string& focus,
+                  const std::vector<double>& at, uint64_t seed) {
   const fc::Project project = fc::LoadProject(project_path);
   fc::render::SnapshotOptions o;
   if (!fc::render::ParseNamedView(view, &o.view))
@@ -219,12 +221,43 @@ int RenderCommand(const std::string& project_path, const std::string& out, const
   o.height = height;
   o.frames = frames;
   o.highlight = highlight;
+  o.focus = focus;
   const auto cell = fc::SimCell::Create(project.station);
-  fc::SimCellData data(cell, 1);
-  data.Start();
   fc::render::Renderer renderer(width, height);
-  fc::render::WritePng(fc::render::RenderSnapshot(&renderer, &data, o), out);
-  std::cout << project.name << ": " << view << " view, " << width << "x" << height << " -> " << out << "\n";
+  if (at.empty()) {
+    fc::SimCellData data(cell, 1);
+    data.Start();
+    fc::render::WritePng(fc::render::RenderSnapshot(&renderer, &data, o), out);
+    std::cout << project.name << ": " << view << " view, " << width << "x" << height << " -> " << out << "\n";
+    return kExitOk;
+  }
+  // Snapshots of a run: the program runs with the seed and the cell is drawn as it is at
+  // each time (one file, or OUT's stem + "_t<seconds>.png" for several).
+  std::vector<double> times = at;
+  std::sort(times.begin(), times.end());
+  for (double t : times)
+    if (!(t >= 0.0)) throw fc::InputError("command line", 0, "--at", "times must be >= 0 s");
+  const fs::path out_path(out);
+  auto file_for = [&](double t) {
+    if (times.size() == 1) return out;
+    std::ostringstream name;
+    name << out_path.stem().string() << "_t" << std::fixed << std::setprecision(2) << t << ".png";
+    return (out_path.parent_path() / name.str()).string();
+  };
+  size_t next = 0;
+  fc::RunOptions ro;
+  ro.seed = seed;
+  ro.observer = [&](fc::SimCellData* data) {
+    while (next < times.size() && data->time() >= times[next] - 1e-9) {
+      fc::render::WritePng(fc::render::RenderSnapshot(&renderer, data, o), file_for(times[next]));
+      std::cout << project.name << " at " << times[next] << " s -> " << file_for(times[next]) << "\n";
+      ++next;
+    }
+  };
+  const fc::RunResult r = fc::RunProject(project, cell, ro);
+  if (next < times.size())
+    std::cout << project.name << ": the run ended at " << r.cycle_time_s << " s (" << r.outcome
+              << "); no snapshot after that\n";
   return kExitOk;
 }
 
@@ -458,6 +491,9 @@ int main(int argc, char** argv) {
   plan->add_option("--library", plan_library, "Skill library (default: the user's library)");
 
   std::string render_project, render_out, render_view = "iso", render_highlight;
+  std::vector<double> render_at;
+  std::string render_focus;
+  uint64_t render_seed = 1;
   int render_width = 1280, render_height = 720;
   std::vector<std::string> render_frames;
   CLI::App* render = app.add_subcommand(
@@ -471,6 +507,10 @@ int main(int argc, char** argv) {
   render->add_option("--frames", render_frames, "Station frames drawn as RGB = xyz axes (f1,f2; world)")
       ->delimiter(',');
   render->add_option("--highlight", render_highlight, "A part, fixture or robot link drawn highlighted");
+  render->add_option("--at", render_at, "Run the program (with --seed) and draw the cell at these times [s]")
+      ->delimiter(',');
+  render->add_option("--seed", render_seed, "Seed of the run for --at");
+  render->add_option("--focus", render_focus, "Fit the view to a part, fixture or robot link (where it is then)");
 
   std::string skill_file;
   CLI::App* skill = app.add_subcommand("skill", "Skill specification tools");
@@ -530,7 +570,7 @@ int main(int argc, char** argv) {
     if (validate->parsed()) return ValidateCommand(skill_file);
     if (render->parsed())
       return RenderCommand(render_project, render_out, render_view, render_width, render_height,
-                           render_frames, render_highlight);
+                           render_frames, render_highlight, render_focus, render_at, render_seed);
     for (CLI::App* s : {lib_list, lib_search, lib_show, lib_import, lib_export, lib_add})
       if (s->parsed()) return LibraryCommand(s, la);
   } catch (const fc::InputError& e) {

@@ -53,8 +53,27 @@ Image RenderSnapshot(Renderer* renderer, SimCellData* data, const SnapshotOption
       throw InputError(data->cell().station().spec.source_file, 0, "highlight",
                        "no part, fixture or robot link named '" + o.highlight + "'");
   }
-  const OrbitCamera cam = ViewOfModel(m, data->mj(), o.view,
-                                      static_cast<double>(renderer->width()) / renderer->height());
+  const double aspect = static_cast<double>(renderer->width()) / renderer->height();
+  OrbitCamera cam;
+  if (o.focus.empty()) {
+    cam = ViewOfModel(m, data->mj(), o.view, aspect);
+  } else {
+    const int body = FindBody(data->cell(), o.focus);
+    if (body < 0)
+      throw InputError(data->cell().station().spec.source_file, 0, "focus",
+                       "no part, fixture or robot link named '" + o.focus + "'");
+    // The body's shapes where they are now, each as its bounding sphere.
+    const mjData* d = data->mj();
+    Vector3 lo = Vector3::Constant(1e9), hi = Vector3::Constant(-1e9);
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != body) continue;
+      const Vector3 c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+      lo = lo.cwiseMin(c - Vector3::Constant(m->geom_rbound[g]));
+      hi = hi.cwiseMax(c + Vector3::Constant(m->geom_rbound[g]));
+    }
+    const Vector3 margin = Vector3::Constant(o.focus_margin);
+    cam = ViewOfBox(lo - margin, hi + margin, o.view, aspect);
+  }
   return renderer->Render(m, data->mutable_mj(), cam, so);
 }
 

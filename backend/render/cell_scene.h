@@ -30,6 +30,8 @@ struct SnapshotOptions {
   NamedView view = NamedView::kIso;
   std::vector<std::string> frames;   // station frames drawn as RGB axes
   std::string highlight;             // a part, fixture or robot link drawn highlighted
+  std::string focus;                 // a part, fixture or robot link the view is fitted to
+  double focus_margin = 0.06;        // [m] around the focused body's shapes
 };
 
 // Renders the cell in the present state of `data`.

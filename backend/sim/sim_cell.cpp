@@ -713,10 +713,14 @@ void SimCellData::ApplyThread(int i) {
   if (tr.engaged && s < t.pilot - 0.5 * t.pitch) tr.engaged = false;  // unscrewed off
   tr.depth = s;
   Vector3 f_A = Vector3::Zero(), t_A = Vector3::Zero();  // on the nut, at N, in A
-  // Critical-ish damping for the flank springs against the nut's own mass (it may be free).
-  const double mass = m->body_mass[ct.nut_body];
+  // Critical-ish damping for the flank springs against the two bodies' reduced mass: either
+  // may be free (a nut on its own, or a button let go of with its nut on), and damping sized
+  // for the heavier one alone would overshoot the explicit limit c h / m < 2 of the lighter.
+  auto reduced = [](double a, double b) { return a * b / (a + b); };
+  const double mass = reduced(m->body_mass[ct.nut_body], m->body_mass[ct.bolt_body]);
   const double c_lin = 0.5 * 2.0 * std::sqrt(t.stiffness * mass);
-  const double inertia = m->body_inertia[3 * ct.nut_body];
+  const double inertia =
+      reduced(m->body_inertia[3 * ct.nut_body], m->body_inertia[3 * ct.bolt_body]);
   const double c_tilt = 0.5 * 2.0 * std::sqrt(t.tilt_stiffness * inertia);
   if (st.on_pilot) {
     // Coaxial on the pilot and on the thread: radial and tilt springs.
@@ -742,7 +746,8 @@ void SimCellData::ApplyThread(int i) {
     const double friction = t.running_torque + t.friction * t.mean_radius * std::abs(F_g);
     // Coulomb friction smoothed over w_eps; its slope friction / w_eps acts as a damper on the
     // nut, kept inside the explicit limit for the free nut's inertia about the axis.
-    const double I_axis = std::max(m->body_inertia[3 * ct.nut_body + 2], 1e-12);
+    const double I_axis = std::max(
+        reduced(m->body_inertia[3 * ct.nut_body + 2], m->body_inertia[3 * ct.bolt_body + 2]), 1e-12);
     const double w_eps = std::max(0.05, 2.0 * friction * m->opt.timestep / I_axis);
     t_A.z() = -lead * F_g - friction * std::tanh(w.z() / w_eps);
     tr.turns = (st.theta - st.theta0) / (2.0 * M_PI);

@@ -24,6 +24,9 @@ struct RunOptions {
   // fast where no contact is expected and record where the contact came. Runs that share
   // it must run one after the other.
   SearchLearning* learning = nullptr;
+  // Called after every sample with the cell as it is then (snapshots of a run at chosen
+  // times, a viewport animating it). It must not change the simulation.
+  std::function<void(SimCellData*)> observer;
 };
 
 // One sample of the grasp-offset Kalman filter (thesis 4.3, Fig. 4.4), in a state with

@@ -457,8 +457,9 @@ TEST(ScrewNutTest, TheNutIsPickedPushedIntoPlaceAndScrewedTightWithEstimatedForc
   EXPECT_LT(t->turns, 3.8);
   EXPECT_GT(t->clamp_force, 10.0);   // tight against the seat
   EXPECT_GE(t->grip_slips, 1);       // the grip was lost on the tight nut
-  // half a turn per grip: eight grips for the four revolutions of Fig. 3.14's limit
-  EXPECT_EQ(StepCount(r, "screw"), 8);
+  // half a turn per grip: eight grips for the four revolutions of Fig. 3.14's limit (a bad
+  // grip's recovery grips again and screws on in the same half turn)
+  EXPECT_EQ(StepCount(r, "screw"), 8 + StepCount(r, "recover"));
   EXPECT_EQ(StepCount(r, "regrip"), 8);
   EXPECT_EQ(StepCount(r, "put-on"), 1);
 }
@@ -479,6 +480,44 @@ TEST(ScrewNutTest, AMissedThreadIsRetriedFromAShiftedPosition) {
   const ThreadTruth* t = FinalThread(r, "button_thread");
   ASSERT_NE(t, nullptr);
   EXPECT_GT(t->turns, 3.1);
+}
+
+TEST(EstopTest, TheRedButtonIsInsertedTurnedScrewedAndStoredInOneRun) {
+  // Thesis 3.3's sequence from the trays to the intermediate storage in one cell: case into
+  // its pocket and aligned, the tilted insertion, the two-arm lift and turn (the case lies on
+  // the button's flange only once turned: lifted by the button alone it would stay behind),
+  // nut picking, two-arm screwing with estimated forces, storage. Truth from the simulator.
+  const Loaded& l = Load("estop");
+  RunOptions o;
+  o.seed = 1;
+  const RunResult r = RunProject(l.project, l.cell, o);
+  ASSERT_TRUE(r.success) << r.outcome;
+  ASSERT_EQ(r.criteria.size(), 3u);
+  for (const CriterionResult& c : r.criteria) EXPECT_TRUE(c.ok) << c.part_frame;
+  std::map<std::string, std::string> arm_of;
+  for (const StepRecord& s : r.steps)
+    if (s.kind == "skill") arm_of[s.skill] = s.arm;
+  EXPECT_EQ(arm_of["align"], "yumi/left");
+  EXPECT_EQ(arm_of["peg_in_hole"], "yumi/right");
+  EXPECT_EQ(arm_of["lift_turn"], "yumi/right+yumi/left");
+  EXPECT_EQ(arm_of["screw_nut"], "yumi/left+yumi/right");
+  // the picks overlap in time (one arm each)
+  EXPECT_LT(r.steps[1].t_start, r.steps[0].t_end);
+  // the thread: caught, screwed about 3 turns (3.2 to the seat) by half turns
+  const ThreadTruth* t = FinalThread(r, "button_thread");
+  ASSERT_NE(t, nullptr);
+  EXPECT_TRUE(t->engaged);
+  EXPECT_GT(t->turns, 2.8);
+  EXPECT_LT(t->turns, 3.8);
+  EXPECT_GE(StepCount(r, "screw"), 6);
+  // turned and turned back: the case ends upright on the storage plate
+  const Isometry3* X_WC = nullptr;
+  for (const auto& [name, X] : r.final_part_poses)
+    if (name == "yellow_case") X_WC = &X;
+  ASSERT_NE(X_WC, nullptr);
+  EXPECT_GT(X_WC->linear()(2, 2), 0.99);
+  EXPECT_GT(r.cycle_time_s, 50.0);
+  EXPECT_LT(r.cycle_time_s, 110.0);
 }
 
 TEST(CheckOrientationTest, TheSlideTellsWhichWayRoundTheCaseLies) {

@@ -1,0 +1,190 @@
+<?xml version="1.0"?>
+<!-- The emergency stop button of thesis 3.3 on YuMi: the red-button subassembly from the trays
+     to the intermediate storage. The left arm puts the yellow case in its pocket on the table
+     F/T sensor and aligns it against the pocket's wall; the right arm inserts the red button
+     (tilted peg-in-hole); the left arm picks a nut from its slider (pushed into place from
+     both sides); the right arm takes the button by its head from the side, lifts the case
+     hanging on the button's flange and turns it thread up; the two arms screw the nut on
+     (forces estimated from the motor torques, thesis 8.3); the right arm turns it back and
+     puts it into the intermediate storage. World = YuMi's base frame, table top z = 0.
+     Units: metres, kilograms, degrees. -->
+<station version="1">
+  <material name="table" stiffness="0" damping="0" friction="0.5"/>
+  <material name="abs" stiffness="0" damping="0" friction="0.3"/>
+  <material name="steel" stiffness="0" damping="0" friction="0.2"/>
+  <material name="fixture_mount" stiffness="1e4" damping="200" friction="0.3"/>
+
+  <robot name="yumi" urdf="resource:robots/yumi/yumi.urdf" xyz="0 0 0" rpy_deg="0 0 0"/>
+
+  <sensor name="table_ft" type="ft" mount="world" xyz="0.4 0 0" rpy_deg="0 0 0"
+          force_noise="0.03" torque_noise="0.0008" height="0.03"/>
+  <!-- no F/T sensor on the arms: for the screwing each arm's wrench is estimated from its
+       motor torques, at its gripper's TCP (the nut's centre for the left one) -->
+  <sensor name="left_est" type="estimated" mount="yumi/left" xyz="0 0 0.1347" rpy_deg="0 0 0"/>
+  <sensor name="right_est" type="estimated" mount="yumi/right" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
+
+  <!-- on the sensor: the case's pocket, 43 x 114 mm inside (1.5 / 2 mm of play: the fingers do
+       not centre the case, so it is aligned into the -x/+y corner before the button goes in:
+       its centre then at (-1.5, +2) mm); its floor has a 12 mm hole where the button's stem
+       comes through the case -->
+  <fixture name="case_fixture" mount="table_ft" material="fixture_mount" xyz="0 0 0" rpy_deg="0 0 0">
+    <box size="0.06 0.028 0.005" xyz="0 -0.051 0.0025" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.06 0.090 0.005" xyz="0 0.02 0.0025" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.0225 0.012 0.005" xyz="-0.01875 -0.031 0.0025" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.0255 0.012 0.005" xyz="0.01725 -0.031 0.0025" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.005 0.124 0.008" xyz="-0.024 0 0.009" rgba="0.5 0.52 0.56 1"/>
+    <box size="0.005 0.124 0.008" xyz="0.024 0 0.009" rgba="0.5 0.52 0.56 1"/>
+    <box size="0.043 0.005 0.008" xyz="0 -0.0595 0.009" rgba="0.5 0.52 0.56 1"/>
+    <box size="0.043 0.005 0.008" xyz="0 0.0595 0.009" rgba="0.5 0.52 0.56 1"/>
+  </fixture>
+
+  <fixture name="case_tray" mount="world" material="abs" xyz="0.34 0.25 0" rpy_deg="0 0 0">
+    <box size="0.03 0.005 0.005" xyz="0 0.058 0.0025" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.03 0.005 0.005" xyz="0 -0.058 0.0025" rgba="0.2 0.35 0.6 1"/>
+  </fixture>
+  <!-- the button stands on a 15 mm block, its stem in the block's hole; walls hold its peg -->
+  <fixture name="button_tray" mount="world" material="abs" xyz="0.34 -0.25 0" rpy_deg="0 0 0">
+    <box size="0.036 0.013 0.015" xyz="0 0.0115 0.0075" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.036 0.013 0.015" xyz="0 -0.0115 0.0075" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.013 0.01 0.015" xyz="0.0115 0 0.0075" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.013 0.01 0.015" xyz="-0.0115 0 0.0075" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.036 0.006 0.008" xyz="0 0.015 0.019" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.036 0.006 0.008" xyz="0 -0.015 0.019" rgba="0.2 0.35 0.6 1"/>
+  </fixture>
+  <!-- the nut slider (thesis Fig. 3.8): a 12.6 mm channel along x; the nuts slide down it and
+       stop anywhere within 3 mm of the pick position (Figs. 3.9, 3.10) -->
+  <fixture name="nut_slider" mount="world" material="abs" xyz="0.27 0.12 0" rpy_deg="0 0 0">
+    <box size="0.09 0.03 0.005" xyz="0 0 0.0025" rgba="0.3 0.45 0.7 1"/>
+    <box size="0.09 0.004 0.002" xyz="0 0.0083 0.006" rgba="0.25 0.38 0.6 1"/>
+    <box size="0.09 0.004 0.002" xyz="0 -0.0083 0.006" rgba="0.25 0.38 0.6 1"/>
+  </fixture>
+  <!-- the intermediate storage: a 12 mm plate the case stands on, with a 16 mm slot open to
+       -y for the nut under it -->
+  <fixture name="storage" mount="world" material="abs" xyz="0.3 -0.17 0" rpy_deg="0 0 0">
+    <box size="0.022 0.13 0.012" xyz="-0.019 0 0.006" rgba="0.55 0.7 0.55 1"/>
+    <box size="0.022 0.13 0.012" xyz="0.019 0 0.006" rgba="0.55 0.7 0.55 1"/>
+    <box size="0.016 0.086 0.012" xyz="0 0.022 0.006" rgba="0.55 0.7 0.55 1"/>
+  </fixture>
+
+  <!-- the yellow case, 40 x 110 x 20 mm, open shell, frame at its centre; a 20.2 mm square
+       hole, 15 mm deep, 33 mm to -y of the centre, with a 10 mm opening in its floor for the
+       button's stem -->
+  <part name="yellow_case" mass="0.1" material="abs" xyz="0.34 0.25 0.0101" rpy_deg="0 0 0">
+    <box size="0.04 0.017 0.005" xyz="0 -0.0465 -0.0075" rgba="0.95 0.8 0.1 1"/>
+    <box size="0.04 0.083 0.005" xyz="0 0.0135 -0.0075" rgba="0.95 0.8 0.1 1"/>
+    <box size="0.015 0.01 0.005" xyz="-0.0125 -0.033 -0.0075" rgba="0.95 0.8 0.1 1"/>
+    <box size="0.015 0.01 0.005" xyz="0.0125 -0.033 -0.0075" rgba="0.95 0.8 0.1 1"/>
+    <box size="0.0099 0.11 0.015" xyz="-0.01505 0 0.0025" rgba="0.95 0.8 0.1 1"/>
+    <box size="0.0099 0.11 0.015" xyz="0.01505 0 0.0025" rgba="0.95 0.8 0.1 1"/>
+    <box size="0.0202 0.0119 0.015" xyz="0 -0.04905 0.0025" rgba="0.95 0.8 0.1 1"/>
+    <box size="0.0202 0.0779 0.015" xyz="0 0.01605 0.0025" rgba="0.95 0.8 0.1 1"/>
+    <uncertainty xyz="0.001 0.001 0" rpy_deg="0 0 1"/>
+  </part>
+  <!-- the red button, frame at the underside of its flange: a 19.6 mm square peg 14.5 mm long
+       (0.3 mm of play in the hole; with the flange on the case it stops 0.5 mm above the
+       hole's floor), a 24 mm flange 3 mm thick, a 26 mm head above it, and a threaded stem
+       (r 4 mm) reaching 6.8 mm out of the case's floor: a 2 mm pilot and 4.8 mm of M8-like
+       thread, 1.5 mm pitch, 3.2 turns to the seat (thesis: 2.5 to 3.5). The tray holds it to
+       0.2 mm across the fingers' closing direction (x). -->
+  <part name="red_button" mass="0.02" material="abs" xyz="0.34 -0.25 0.0296" rpy_deg="0 0 0">
+    <box size="0.0196 0.0196 0.0145" xyz="0 0 -0.00725" rgba="0.85 0.1 0.1 1"/>
+    <box size="0.024 0.024 0.003" xyz="0 0 0.0015" rgba="0.75 0.08 0.08 1"/>
+    <box size="0.0196 0.0196 0.026" xyz="0 0 0.016" rgba="0.85 0.1 0.1 1"/>
+    <cylinder radius="0.004" length="0.0123" xyz="0 0 -0.02065" rgba="0.7 0.7 0.72 1" collide="false"/>
+    <uncertainty xyz="0.0002 0.001 0" rpy_deg="0 0 1"/>
+  </part>
+  <!-- a square steel nut, 12 x 12 x 8 mm, 50 g (as in screw-nut-yumi: the weight keeps the
+       thread's flank springs inside the explicit limit of a free nut); the fingertip pads hold
+       it against turning up to about 0.05 Nm, tightening takes more, and the grip slips -->
+  <part name="nut" mass="0.05" material="steel" xyz="0.27 0.12 0.009" rpy_deg="0 0 0"
+        grip_torque="0.05">
+    <box size="0.012 0.012 0.008" rgba="0.75 0.75 0.78 1"/>
+    <uncertainty xyz="0.003 0 0" rpy_deg="0 0 0"/>
+  </part>
+  <!-- the thread: frame at the stem's end, z up the stem into the button; the nut's frame at
+       its bottom face, z the same way once the nut sits on the stem -->
+  <thread name="button_thread" bolt="red_button" nut="nut" xyz="0 0 -0.0268" rpy_deg="0 0 0"
+          nut_xyz="0 0 -0.004" nut_rpy_deg="180 0 0" pitch="0.0015" length="0.0048"
+          pilot="0.002" capture_radius="0.0015" face_radius="0.009" stiffness="1e5"
+          radial_play="0.0003" radial_stiffness="3e4" tilt_stiffness="0.2" running_torque="0.004" friction="0.2"
+          mean_radius="0.0037"/>
+
+  <!-- the case: grasp 38 mm to +y of its centre, finger tips 5 mm below its top -->
+  <frame name="case_grasp" attached_to="yellow_case" xyz="0 0.038 0.0275" rpy_deg="180 0 0"/>
+  <frame name="case_above" attached_to="case_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="case_in_pocket" attached_to="case_fixture" xyz="0 0 0.016" rpy_deg="0 0 0"/>
+  <frame name="case_place" attached_to="case_in_pocket" xyz="0 0.038 0.0275" rpy_deg="180 0 0"/>
+  <frame name="case_place_above" attached_to="case_place" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="case_regrasp" attached_to="case_fixture" xyz="0 0.038 0.0425" rpy_deg="180 0 0"/>
+  <frame name="case_regrasp_above" attached_to="case_regrasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="pocket_wall" attached_to="case_fixture" xyz="-0.0215 0 0.005" rpy_deg="0 0 0"/>
+  <frame name="retract_left" attached_to="world" xyz="0.3 0.2 0.15" rpy_deg="180 0 0"/>
+  <frame name="case_centre" attached_to="yellow_case" xyz="0 0 0" rpy_deg="0 0 0"/>
+
+  <!-- the button: grasped from above (TCP 5 mm over its top, the finger tips 10.5 mm down its head), inserted with the tilted
+       approach into the hole where the aligned case has it (f1: the hole at the case's top) -->
+  <frame name="button_grasp" attached_to="red_button" xyz="0 0 0.034" rpy_deg="180 0 0"/>
+  <frame name="button_above" attached_to="button_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="button_bottom" attached_to="red_button" xyz="0 0 -0.0145" rpy_deg="0 0 0"/>
+  <frame name="case_hole_bottom" attached_to="yellow_case" xyz="0 -0.033 -0.0045" rpy_deg="0 0 0"/>
+  <frame name="hole_f1" attached_to="case_fixture" xyz="-0.0015 -0.031 0.025" rpy_deg="0 0 0"/>
+  <frame name="bottom_approach" attached_to="hole_f1" xyz="0 -0.0017 0.005" rpy_deg="-10 0 0"/>
+  <frame name="button_approach" attached_to="bottom_approach" xyz="0 0 0.0485" rpy_deg="180 0 0"/>
+  <frame name="button_approach_above" attached_to="button_approach" xyz="0 0 -0.04" rpy_deg="0 0 0"/>
+  <frame name="button_released" attached_to="hole_f1" xyz="0 0 0.09" rpy_deg="180 0 0"/>
+
+  <!-- the turn: the right gripper takes the head from -y (fingers closing along x, 3 mm
+       above the flange); with the left one on the case both lift 150 mm and turn 180 degrees
+       about the grippers' axis (lift_turn.xml), thread up; in the gripper's frame -y is world
+       up before the turn -->
+  <frame name="head_side" attached_to="hole_f1" xyz="0 0 0.019" rpy_deg="-90 0 0"/>
+  <frame name="head_side_back" attached_to="head_side" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
+  <frame name="head_side_back_high" attached_to="head_side_back" xyz="0 -0.05 0" rpy_deg="0 0 0"/>
+  <!-- the left gripper takes the case by its +y end from +y, fingers closing along x 1 mm
+       above the pocket's walls: the same pose relative to the right gripper all through the
+       lift and turn (lift_turn.xml) -->
+  <frame name="case_side" attached_to="head_side" xyz="0 0.020 0.076" rpy_deg="180 0 0"/>
+  <frame name="case_side_back" attached_to="case_side" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
+  <frame name="case_side_back_high" attached_to="case_side_back" xyz="0 0.05 0" rpy_deg="0 0 0"/>
+  <frame name="head_lifted" attached_to="head_side" xyz="0 -0.15 0" rpy_deg="0 0 0"/>
+  <frame name="head_turn_half" attached_to="head_lifted" xyz="0 0 0" rpy_deg="0 0 -90"/>
+  <frame name="head_turned" attached_to="head_lifted" xyz="0 0 0" rpy_deg="0 0 180"/>
+  <frame name="left_turned" attached_to="head_turned" xyz="0 0.020 0.076" rpy_deg="180 0 0"/>
+  <frame name="left_turned_back" attached_to="left_turned" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
+  <!-- turned, the stem's end is 45.8 mm above the TCP by the model; the nut's start taught
+       15 mm above that: in the cell the stem ends up 2-3 mm higher than the model says (the
+       holding arm springs back when the left one lets go of the case, the nut sits lower in
+       its fingers), and the put-on search wants the nut's bottom 8 mm over the stem -->
+  <frame name="stem_end_turned" attached_to="head_turned" xyz="0 0.0458 0" rpy_deg="-90 0 180"/>
+  <frame name="nut_over_stem" attached_to="stem_end_turned" xyz="0 0 -0.015" rpy_deg="0 0 0"/>
+  <frame name="nut_over_stem_high" attached_to="nut_over_stem" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+
+  <!-- nut picking: the nut where the pushes leave it, the closed fingers' faces (8 mm from the
+       TCP axis) 14 mm from its centre at the end of each push, 6 mm further at the start -->
+  <frame name="nut_pick" attached_to="nut_slider" xyz="0 0 0.009" rpy_deg="180 0 0"/>
+  <frame name="nut_pick_above" attached_to="nut_pick" xyz="0 0 -0.04" rpy_deg="0 0 0"/>
+  <frame name="push_plus_start" attached_to="nut_pick" xyz="0.021 0 0" rpy_deg="0 0 0"/>
+  <frame name="push_plus_start_above" attached_to="push_plus_start" xyz="0 0 -0.03" rpy_deg="0 0 0"/>
+  <frame name="push_plus_end" attached_to="nut_pick" xyz="0.0143 0 0" rpy_deg="0 0 0"/>
+  <frame name="push_minus_start" attached_to="nut_pick" xyz="-0.021 0 0" rpy_deg="0 0 0"/>
+  <frame name="push_minus_start_above" attached_to="push_minus_start" xyz="0 0 -0.03" rpy_deg="0 0 0"/>
+  <frame name="push_minus_end" attached_to="nut_pick" xyz="-0.0143 0 0" rpy_deg="0 0 0"/>
+  <frame name="w" attached_to="world" xyz="0 0 0" rpy_deg="0 0 0"/>
+  <frame name="nut_bottom" attached_to="nut" xyz="0 0 -0.004" rpy_deg="0 0 0"/>
+  <frame name="nut_seat" attached_to="red_button" xyz="0 0 -0.020" rpy_deg="0 0 0"/>
+  <frame name="retract_left_high" attached_to="world" xyz="0.3 0.2 0.25" rpy_deg="180 0 0"/>
+
+  <!-- the storage: the case's centre on the plate (its bottom on the top, 12 mm), the head up;
+       the TCP 33 mm to -y of the centre and 29 mm above it, plus 0.5 mm -->
+  <frame name="storage_spot" attached_to="storage" xyz="0 0 0.022" rpy_deg="0 0 0"/>
+  <frame name="storage_place" attached_to="storage_spot" xyz="0 -0.033 0.0295" rpy_deg="-90 0 0"/>
+  <frame name="storage_above" attached_to="storage_place" xyz="0 -0.05 0" rpy_deg="0 0 0"/>
+  <frame name="storage_back" attached_to="storage_place" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
+  <frame name="retract_right" attached_to="world" xyz="0.3 -0.2 0.15" rpy_deg="180 0 0"/>
+
+  <tool name="gripper_left" robot="yumi" arm="left" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
+  <!-- the nut held by the finger tips: its centre 21.5 mm beyond the TCP -->
+  <tool name="nut_tool" robot="yumi" arm="left" xyz="0 0 0.1347" rpy_deg="0 0 0"/>
+  <tool name="gripper_right" robot="yumi" arm="right" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
+  <tool name="button_bottom_tool" robot="yumi" arm="right" xyz="0 0 0.1617" rpy_deg="180 0 0"/>
+</station>
