@@ -1,6 +1,8 @@
 #include "backend/service/html_report.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -90,6 +92,11 @@ class Page {
   }
   void Cell(const std::string& text, const char* cls = nullptr) { Element("td", text, cls); }
   void HeaderRow(std::initializer_list<std::pair<const char*, bool>> cols) {
+    out_ << "<thead><tr>";
+    for (const auto& [name, numeric] : cols) Element("th", name, numeric ? "n" : nullptr);
+    out_ << "</tr></thead>\n";
+  }
+  void HeaderRow(const std::vector<std::pair<std::string, bool>>& cols) {
     out_ << "<thead><tr>";
     for (const auto& [name, numeric] : cols) Element("th", name, numeric ? "n" : nullptr);
     out_ << "</tr></thead>\n";
@@ -233,7 +240,34 @@ std::string RunReportHtml(const Project& project, const RunResult& run,
 
   for (const HtmlImage& im : images) p.Image(im);
 
-  // thesis Table 3.1
+  // thesis Table 3.1: the program's tasks, their times and arms
+  const std::vector<TaskTiming> tasks = TaskTimings(run);
+  if (!tasks.empty()) {
+    std::vector<std::string> arm_names;  // single arms (a two-arm skill's steps name both)
+    for (const TaskTiming& t : tasks)
+      for (const std::string& a : t.arms)
+        if (std::find(arm_names.begin(), arm_names.end(), a) == arm_names.end()) arm_names.push_back(a);
+    std::sort(arm_names.begin(), arm_names.end(), std::greater<>());  // right before left
+    p.Raw("<h2>Tasks</h2>\n<table>\n");
+    std::vector<std::pair<std::string, bool>> head = {{"task", false}, {"time [s]", true},
+                                                      {"start [s]", true}, {"end [s]", true}};
+    for (const std::string& a : arm_names) head.push_back({a, false});
+    p.HeaderRow(head);
+    p.Raw("<tbody>\n");
+    for (const TaskTiming& t : tasks) {
+      p.Raw(t.ok ? "<tr>" : "<tr class=\"failed\">");
+      p.Cell(t.name);
+      p.Cell(Fixed(t.duration, 2), "n");
+      p.Cell(Fixed(t.t_start, 2), "n");
+      p.Cell(Fixed(t.t_end, 2), "n");
+      for (const std::string& a : arm_names)
+        p.Cell(std::find(t.arms.begin(), t.arms.end(), a) != t.arms.end() ? "X" : "-");
+      p.Raw("</tr>\n");
+    }
+    p.Raw("</tbody>\n</table>\n");
+  }
+
+  // every native step and skill, its time and arm
   const std::vector<SkillTiming> timings = SkillTimings(run);
   p.Raw("<h2>Timing</h2>\n<table>\n");
   p.HeaderRow({{"skill / step", false},

@@ -172,6 +172,16 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
                       {"ok", t.ok},
                       {"outcome", t.outcome}});
   j["skills"] = skills;
+  json tasks = json::array();
+  for (const TaskTiming& t : TaskTimings(run))
+    tasks.push_back({{"name", t.name},
+                     {"arms", t.arms},
+                     {"start_s", t.t_start},
+                     {"end_s", t.t_end},
+                     {"duration_s", t.duration},
+                     {"steps", t.steps},
+                     {"ok", t.ok}});
+  j["tasks"] = tasks;
   json arms = json::array();
   for (const ArmTiming& a : ArmTimings(run))
     arms.push_back({{"arm", a.arm},
@@ -433,6 +443,36 @@ std::vector<SkillTiming> TimingRows(const RunResult& run,
 std::vector<SkillTiming> SkillTimings(const RunResult& run) {
   std::vector<std::vector<size_t>> members;
   return TimingRows(run, &members);
+}
+
+std::vector<TaskTiming> TaskTimings(const RunResult& run) {
+  std::vector<TaskTiming> rows;
+  std::map<std::string, size_t> row_of;  // task name -> row
+  for (size_t i = 0; i < run.steps.size(); ++i) {
+    const StepRecord& s = run.steps[i];
+    if (s.task_id < 0) continue;
+    auto it = row_of.find(s.task);
+    if (it == row_of.end()) {
+      TaskTiming t;
+      t.name = s.task;
+      t.t_start = s.t_start;
+      t.t_end = s.t_end;
+      it = row_of.emplace(s.task, rows.size()).first;
+      rows.push_back(t);
+    }
+    TaskTiming& t = rows[it->second];
+    t.t_start = std::min(t.t_start, s.t_start);
+    t.t_end = std::max(t.t_end, s.t_end);
+    t.duration = t.t_end - t.t_start;
+    ++t.steps;
+    // a two-arm skill's steps name both arms ("yumi/right+yumi/left")
+    std::istringstream arms(s.arm);
+    std::string a;
+    while (std::getline(arms, a, '+'))
+      if (!a.empty() && std::find(t.arms.begin(), t.arms.end(), a) == t.arms.end()) t.arms.push_back(a);
+    if (StepFailed(run, i)) t.ok = false;
+  }
+  return rows;
 }
 
 std::vector<ArmTiming> ArmTimings(const RunResult& run) {

@@ -59,6 +59,19 @@ struct SkillTiming {
 // The rows in order of their first step.
 std::vector<SkillTiming> SkillTimings(const RunResult& run);
 
+// One task of the program (thesis Table 3.1: "Pick yellow box", 3 s, left arm): the steps of
+// its <task> elements (those of one name are one task: a task may go on after a parallel
+// block), whichever arms ran them.
+struct TaskTiming {
+  std::string name;
+  std::vector<std::string> arms;      // in the order they first appear ("yumi/left", ...)
+  double t_start = 0.0, t_end = 0.0, duration = 0.0;  // [s] first start, last end, difference
+  int steps = 0;
+  bool ok = true;                     // false when one of its steps failed
+};
+// The task rows in order of their first step; empty when the program has no <task>.
+std::vector<TaskTiming> TaskTimings(const RunResult& run);
+
 // What one arm did: from its first step's start to its last step's end.
 struct ArmTiming {
   std::string arm;

@@ -43,6 +43,8 @@ class Run {
     s.skill = skill;
     s.arm = arm;
     s.t_start = data_.time();
+    s.task = task_ != nullptr ? task_->task : "";
+    s.task_id = task_ != nullptr ? task_->task_id : -1;
     result_.steps.push_back(s);
   }
   void EndStep(const std::string& why, double signal = kNaN) {
@@ -147,6 +149,7 @@ class Run {
   const ItascController* active_ctrl_ = nullptr;
   const MultiChainItasc* active_multi_ = nullptr;  // two-arm skills: chain 0 is logged
   int log_step_ = -1;  // in a parallel block: the logged arm's current step
+  const Instruction* task_ = nullptr;  // the instruction whose steps BeginStep records
 };
 
 void Run::UpdateEstimators() {
@@ -268,6 +271,7 @@ bool Run::TickAndLog() {
 }
 
 bool Run::Native(const Instruction& in) {
+  task_ = &in;
   BeginStep(in.label, "native", "", in.arm);
   try {
     const double t0 = data_.time();
@@ -291,6 +295,7 @@ bool Run::Native(const Instruction& in) {
 }
 
 bool Run::Skill(const Instruction& in) {
+  task_ = &in;
   const StateMachine& sm = *in.skill;
   const int a = ArmIndex(in.arm);
   const CellArm& ca = cell_->arm(a);
@@ -509,6 +514,7 @@ bool Run::FollowTransition(const StateMachine& sm, const TransitionCheck& c, int
 // one MultiChainItasc over both arms' stacked joints, one state machine. Both arms are handed
 // over to the external controller at the start and back at the end.
 bool Run::TwoArmSkill(const Instruction& in) {
+  task_ = &in;
   const StateMachine& sm = *in.skill;
   const int arms[2] = {ArmIndex(in.arm), ArmIndex(in.arm2)};
   std::vector<MultiArm> ma;
@@ -732,6 +738,8 @@ bool Run::Parallel(const Instruction& par) {
         r.kind = "native";
         r.arm = in.arm;
         r.t_start = data_.time();
+        r.task = in.task;
+        r.task_id = in.task_id;
         result_.steps.push_back(r);
         b.step = static_cast<int>(result_.steps.size()) - 1;
         b.t_start = data_.time();

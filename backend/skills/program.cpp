@@ -1,5 +1,7 @@
 #include "backend/skills/program.h"
 
+#include <functional>
+
 #include <sstream>
 
 #include <filesystem>
@@ -71,7 +73,7 @@ Project LoadProject(const std::string& path_in) {
 
   const std::vector<Element> progs = root.Children("program");
   if (progs.size() != 1) root.Fail("program", "exactly one <program> is required");
-  progs[0].AllowChildren({"movej", "movel", "grip", "release", "wait", "skill", "parallel"});
+  progs[0].AllowChildren({"movej", "movel", "grip", "release", "wait", "skill", "parallel", "task"});
   auto parse = [&](const Element& e) {
     const std::string kind = e.Name();
     Instruction in;
@@ -213,10 +215,36 @@ Project LoadProject(const std::string& path_in) {
     }
     return in;
   };
-  for (const Element& e : progs[0].Children()) {
+  // <task name="..."> groups instructions into one row of the report's task table (thesis
+  // Table 3.1: "Pick yellow box", "Lift and turn ..."); tasks do not nest.
+  int tasks = 0;
+  // (tasks do not nest: a <task> is no child of a <task>)
+  auto open_task = [&](const Element& t, std::string* name, int* id) {
+    t.AllowAttributes({"name"});
+    *name = t.String("name");
+    if (name->empty()) t.Fail("@name", "a task needs a name");
+    *id = tasks++;
+  };
+  auto tag = [](Instruction* in, const std::string& task, int id) {
+    if (task.empty()) return;
+    in->task = task;
+    in->task_id = id;
+  };
+  std::function<void(const Element&, const std::string&, int)> top;
+  top = [&](const Element& e, const std::string& task, int task_id) {
+    if (e.Name() == "task") {
+      std::string name;
+      int id = -1;
+      open_task(e, &name, &id);
+      e.AllowChildren({"movej", "movel", "grip", "release", "wait", "skill", "parallel"});
+      for (const Element& c : e.Children()) top(c, name, id);
+      return;
+    }
     if (e.Name() != "parallel") {
-      p.program.push_back(parse(e));
-      continue;
+      Instruction in = parse(e);
+      tag(&in, task, task_id);
+      p.program.push_back(std::move(in));
+      return;
     }
     // Arms working at the same time (thesis 3.3): one sequence of native instructions per arm.
     e.AllowAttributes({});
@@ -225,27 +253,40 @@ Project LoadProject(const std::string& path_in) {
     par.kind = Instruction::Kind::kParallel;
     par.line = e.line();
     par.label = "parallel";
+    tag(&par, task, task_id);
     std::vector<std::string> arms;
     for (const Element& q : e.Children("sequence")) {
       q.AllowAttributes({"arm"});
-      q.AllowChildren({"movej", "movel", "grip", "release", "wait"});
+      q.AllowChildren({"movej", "movel", "grip", "release", "wait", "task"});
       const std::string arm = q.String("arm");
       CheckArm(S, q, arm);
       for (const std::string& other : arms)
         if (other == arm) q.Fail("@arm", "two sequences for " + arm);
       arms.push_back(arm);
       std::vector<Instruction> seq;
-      for (const Element& c : q.Children()) {
+      std::function<void(const Element&, const std::string&, int)> native;
+      native = [&](const Element& c, const std::string& t, int id) {
+        if (c.Name() == "task") {
+          std::string name;
+          int sub = -1;
+          open_task(c, &name, &sub);
+          c.AllowChildren({"movej", "movel", "grip", "release", "wait"});
+          for (const Element& cc : c.Children()) native(cc, name, sub);
+          return;
+        }
         Instruction in = parse(c);
         if (in.kind == Instruction::Kind::kWait) in.arm = arm;
         if (in.arm != arm) c.Fail("@arm", "is " + in.arm + " in the sequence of " + arm);
+        tag(&in, t, id);
         seq.push_back(std::move(in));
-      }
+      };
+      for (const Element& c : q.Children()) native(c, task, task_id);
       par.branches.push_back(std::move(seq));
     }
     if (par.branches.size() < 2) e.Fail("sequence", "a <parallel> needs sequences for two arms");
     p.program.push_back(std::move(par));
-  }
+  };
+  for (const Element& e : progs[0].Children()) top(e, "", -1);
   for (const Element& s : root.Children("success")) {
     s.AllowChildren({"pose"});
     for (const Element& e : s.Children("pose")) {

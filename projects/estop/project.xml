@@ -9,101 +9,121 @@
   right arm turns it back and puts it into the intermediate storage.</description>
   <station file="station.xml"/>
   <program>
+    <!-- tasks: the rows of the report's task table, as thesis Table 3.1 -->
     <parallel>
       <sequence arm="yumi/left">
-        <movej arm="yumi/left" target="case_above" tool="gripper_left" speed="0.5"/>
-        <movel arm="yumi/left" target="case_grasp" tool="gripper_left" speed="0.1"/>
-        <grip arm="yumi/left" part="yellow_case"/>
-        <movel arm="yumi/left" target="case_above" tool="gripper_left" speed="0.15"/>
-        <movel arm="yumi/left" target="case_place_above" tool="gripper_left" speed="0.3"/>
-        <movel arm="yumi/left" target="case_place" tool="gripper_left" speed="0.05"/>
+        <task name="Pick yellow case">
+          <movej arm="yumi/left" target="case_above" tool="gripper_left" speed="0.5"/>
+          <movel arm="yumi/left" target="case_grasp" tool="gripper_left" speed="0.1"/>
+          <grip arm="yumi/left" part="yellow_case"/>
+          <movel arm="yumi/left" target="case_above" tool="gripper_left" speed="0.15"/>
+        </task>
+        <task name="Put yellow case in fixture, align">
+          <movel arm="yumi/left" target="case_place_above" tool="gripper_left" speed="0.3"/>
+          <movel arm="yumi/left" target="case_place" tool="gripper_left" speed="0.05"/>
+        </task>
       </sequence>
       <sequence arm="yumi/right">
-        <movej arm="yumi/right" target="button_above" tool="gripper_right" speed="0.5"/>
-        <movel arm="yumi/right" target="button_grasp" tool="gripper_right" speed="0.1"/>
-        <grip arm="yumi/right" part="red_button"/>
-        <movel arm="yumi/right" target="button_above" tool="gripper_right" speed="0.15"/>
+        <task name="Pick red button">
+          <movej arm="yumi/right" target="button_above" tool="gripper_right" speed="0.5"/>
+          <movel arm="yumi/right" target="button_grasp" tool="gripper_right" speed="0.1"/>
+          <grip arm="yumi/right" part="red_button"/>
+          <movel arm="yumi/right" target="button_above" tool="gripper_right" speed="0.15"/>
+        </task>
       </sequence>
     </parallel>
-    <skill arm="yumi/left" file="skills/align.xml" sensor="table_ft">
-      <bind frame="wall" to="pocket_wall"/>
-      <bind tool="tcp" to="gripper_left"/>
-    </skill>
-    <release arm="yumi/left"/>
-    <movel arm="yumi/left" target="case_regrasp_above" tool="gripper_left" speed="0.1"/>
-    <movel arm="yumi/left" target="retract_left" tool="gripper_left" speed="0.3"/>
-    <movel arm="yumi/right" target="button_approach_above" tool="gripper_right" speed="0.3"/>
-    <movel arm="yumi/right" target="button_approach" tool="gripper_right" speed="0.1"/>
-    <skill arm="yumi/right" file="skills/peg_in_hole.xml" sensor="table_ft">
-      <bind frame="f1" to="hole_f1"/>
-      <bind tool="bottom" to="button_bottom_tool"/>
-    </skill>
+    <task name="Put yellow case in fixture, align">
+      <skill arm="yumi/left" file="skills/align.xml" sensor="table_ft">
+        <bind frame="wall" to="pocket_wall"/>
+        <bind tool="tcp" to="gripper_left"/>
+      </skill>
+      <release arm="yumi/left"/>
+      <movel arm="yumi/left" target="case_regrasp_above" tool="gripper_left" speed="0.1"/>
+      <movel arm="yumi/left" target="retract_left" tool="gripper_left" speed="0.3"/>
+    </task>
+    <task name="Insert red button in yellow case">
+      <movel arm="yumi/right" target="button_approach_above" tool="gripper_right" speed="0.3"/>
+      <movel arm="yumi/right" target="button_approach" tool="gripper_right" speed="0.1"/>
+      <skill arm="yumi/right" file="skills/peg_in_hole.xml" sensor="table_ft">
+        <bind frame="f1" to="hole_f1"/>
+        <bind tool="bottom" to="button_bottom_tool"/>
+      </skill>
+    </task>
     <!-- the right gripper takes the button by its head from the side, the left one the case
          by its far end; both lift and turn it thread up, the case lying on the flange -->
-    <parallel>
-      <sequence arm="yumi/right">
-        <release arm="yumi/right"/>
-        <movel arm="yumi/right" target="button_released" tool="gripper_right" speed="0.1"/>
-        <movej arm="yumi/right" target="head_side_back_high" tool="gripper_right" speed="0.4"/>
-        <movel arm="yumi/right" target="head_side_back" tool="gripper_right" speed="0.1"/>
-        <movel arm="yumi/right" target="head_side" tool="gripper_right" speed="0.05"/>
-        <grip arm="yumi/right" part="red_button"/>
-      </sequence>
-      <sequence arm="yumi/left">
-        <movej arm="yumi/left" target="case_side_back_high" tool="gripper_left" speed="0.4"/>
-        <movel arm="yumi/left" target="case_side_back" tool="gripper_left" speed="0.1"/>
-        <movel arm="yumi/left" target="case_side" tool="gripper_left" speed="0.05"/>
-        <grip arm="yumi/left" part="yellow_case"/>
-      </sequence>
-    </parallel>
-    <skill arm="yumi/right" arm2="yumi/left" file="skills/lift_turn.xml" sensor="table_ft">
-      <bind frame="w" to="head_side"/>
-      <bind tool="right" to="gripper_right"/>
-      <bind tool="left" to="gripper_left"/>
-    </skill>
-    <!-- the right arm holds it thread up; the left one lets go of the case and picks a nut,
-         pushed into its pick place from both sides first (thesis Figs. 3.8-3.10) -->
-    <release arm="yumi/left"/>
-    <movel arm="yumi/left" target="left_turned_back" tool="gripper_left" speed="0.1"/>
-    <!-- the wrist turned half a revolution with the case: back to the joints it had at
-         retract_left before the next Cartesian moves -->
-    <movej arm="yumi/left" q_deg="-36.7 -50.2 78.1 54.8 131.6 44.6 -76.2" speed="0.5"/>
-    <grip arm="yumi/left"/>
-    <movej arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.5"/>
-    <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.1"/>
-    <movel arm="yumi/left" target="push_plus_end" tool="nut_tool" speed="0.02"/>
-    <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.05"/>
-    <movel arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.1"/>
-    <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.2"/>
-    <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.1"/>
-    <movel arm="yumi/left" target="push_minus_end" tool="nut_tool" speed="0.02"/>
-    <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.05"/>
-    <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.1"/>
-    <release arm="yumi/left"/>
-    <movel arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.1"/>
-    <movel arm="yumi/left" target="nut_pick" tool="nut_tool" speed="0.05"/>
-    <grip arm="yumi/left" part="nut"/>
-    <movel arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.1"/>
-    <movel arm="yumi/left" target="nut_over_stem_high" tool="nut_tool" speed="0.3"/>
-    <movel arm="yumi/left" target="nut_over_stem" tool="nut_tool" speed="0.05"/>
-    <skill arm="yumi/left" arm2="yumi/right" file="skills/screw_nut.xml" sensor="left_est right_est">
-      <bind frame="w" to="w"/>
-      <bind tool="nut" to="nut_tool"/>
-      <bind tool="right" to="gripper_right"/>
-    </skill>
+    <task name="Lift and turn yellow case and red button">
+      <parallel>
+        <sequence arm="yumi/right">
+          <release arm="yumi/right"/>
+          <movel arm="yumi/right" target="button_released" tool="gripper_right" speed="0.1"/>
+          <movej arm="yumi/right" target="head_side_back_high" tool="gripper_right" speed="0.4"/>
+          <movel arm="yumi/right" target="head_side_back" tool="gripper_right" speed="0.1"/>
+          <movel arm="yumi/right" target="head_side" tool="gripper_right" speed="0.05"/>
+          <grip arm="yumi/right" part="red_button"/>
+        </sequence>
+        <sequence arm="yumi/left">
+          <movej arm="yumi/left" target="case_side_back_high" tool="gripper_left" speed="0.4"/>
+          <movel arm="yumi/left" target="case_side_back" tool="gripper_left" speed="0.1"/>
+          <movel arm="yumi/left" target="case_side" tool="gripper_left" speed="0.05"/>
+          <grip arm="yumi/left" part="yellow_case"/>
+        </sequence>
+      </parallel>
+      <skill arm="yumi/right" arm2="yumi/left" file="skills/lift_turn.xml" sensor="table_ft">
+        <bind frame="w" to="head_side"/>
+        <bind tool="right" to="gripper_right"/>
+        <bind tool="left" to="gripper_left"/>
+      </skill>
+      <release arm="yumi/left"/>
+      <movel arm="yumi/left" target="left_turned_back" tool="gripper_left" speed="0.1"/>
+    </task>
+    <!-- the right arm holds it thread up; the left one picks a nut, pushed into its pick
+         place from both sides first (thesis Figs. 3.8-3.10) -->
+    <task name="Pick nut">
+      <!-- the wrist turned half a revolution with the case: back to the joints it had at
+           retract_left before the next Cartesian moves -->
+      <movej arm="yumi/left" q_deg="-36.7 -50.2 78.1 54.8 131.6 44.6 -76.2" speed="0.5"/>
+      <grip arm="yumi/left"/>
+      <movej arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.5"/>
+      <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.1"/>
+      <movel arm="yumi/left" target="push_plus_end" tool="nut_tool" speed="0.02"/>
+      <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.05"/>
+      <movel arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.1"/>
+      <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.2"/>
+      <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.1"/>
+      <movel arm="yumi/left" target="push_minus_end" tool="nut_tool" speed="0.02"/>
+      <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.05"/>
+      <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.1"/>
+      <release arm="yumi/left"/>
+      <movel arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.1"/>
+      <movel arm="yumi/left" target="nut_pick" tool="nut_tool" speed="0.05"/>
+      <grip arm="yumi/left" part="nut"/>
+      <movel arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.1"/>
+    </task>
+    <!-- one skill puts the nut on the thread and screws it (thesis Table 3.1's two rows) -->
+    <task name="Put nut on thread, screw nut">
+      <movel arm="yumi/left" target="nut_over_stem_high" tool="nut_tool" speed="0.3"/>
+      <movel arm="yumi/left" target="nut_over_stem" tool="nut_tool" speed="0.05"/>
+      <skill arm="yumi/left" arm2="yumi/right" file="skills/screw_nut.xml" sensor="left_est right_est">
+        <bind frame="w" to="w"/>
+        <bind tool="nut" to="nut_tool"/>
+        <bind tool="right" to="gripper_right"/>
+      </skill>
+    </task>
     <parallel>
       <sequence arm="yumi/left">
         <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.2"/>
       </sequence>
       <sequence arm="yumi/right">
-        <wait duration="0.3"/>
-        <movel arm="yumi/right" target="head_turn_half" tool="gripper_right" speed="0.1" rot_speed_deg="90"/>
-        <movel arm="yumi/right" target="head_lifted" tool="gripper_right" speed="0.1" rot_speed_deg="90"/>
-        <movel arm="yumi/right" target="storage_above" tool="gripper_right" speed="0.3"/>
-        <movel arm="yumi/right" target="storage_place" tool="gripper_right" speed="0.05"/>
-        <release arm="yumi/right"/>
-        <movel arm="yumi/right" target="storage_back" tool="gripper_right" speed="0.1"/>
-        <movel arm="yumi/right" target="retract_right" tool="gripper_right" speed="0.3"/>
+        <task name="Put in intermediate storage">
+          <wait duration="0.3"/>
+          <movel arm="yumi/right" target="head_turn_half" tool="gripper_right" speed="0.1" rot_speed_deg="90"/>
+          <movel arm="yumi/right" target="head_lifted" tool="gripper_right" speed="0.1" rot_speed_deg="90"/>
+          <movel arm="yumi/right" target="storage_above" tool="gripper_right" speed="0.3"/>
+          <movel arm="yumi/right" target="storage_place" tool="gripper_right" speed="0.05"/>
+          <release arm="yumi/right"/>
+          <movel arm="yumi/right" target="storage_back" tool="gripper_right" speed="0.1"/>
+          <movel arm="yumi/right" target="retract_right" tool="gripper_right" speed="0.3"/>
+        </task>
       </sequence>
     </parallel>
   </program>

@@ -326,6 +326,16 @@ TEST(ParallelProgramTest, BadSequencesNameFileLineAndField) {
   EXPECT_NE(e.find("project.xml:19: project/program/parallel/sequence/skill: unknown element"),
             std::string::npos)
       << e;
+  // tasks group instructions, but do not nest and need a name
+  const std::string nested =
+      LoadError("<grip arm=\"yumi/right\" part=\"long_box\"/>",
+                "<task name=\"a\"><task name=\"b\"><grip arm=\"yumi/right\" part=\"long_box\"/></task></task>");
+  EXPECT_NE(nested.find("project/program/parallel/sequence/task[a]/task: unknown element"),
+            std::string::npos)
+      << nested;
+  const std::string unnamed = LoadError("<grip arm=\"yumi/right\" part=\"long_box\"/>",
+                                        "<task><grip arm=\"yumi/right\" part=\"long_box\"/></task>");
+  EXPECT_NE(unnamed.find("task/@name"), std::string::npos) << unnamed;
 }
 
 
@@ -516,6 +526,15 @@ TEST(EstopTest, TheRedButtonIsInsertedTurnedScrewedAndStoredInOneRun) {
     if (name == "yellow_case") X_WC = &X;
   ASSERT_NE(X_WC, nullptr);
   EXPECT_GT(X_WC->linear()(2, 2), 0.99);
+  // the task table (thesis Table 3.1): the picks on one arm each, the turn and the screwing
+  // on both
+  std::map<std::string, std::vector<std::string>> task_arms;
+  for (const StepRecord& s : r.steps)
+    if (!s.task.empty()) task_arms[s.task].push_back(s.arm);
+  ASSERT_EQ(task_arms.size(), 8u);
+  for (const std::string& a : task_arms["Pick red button"]) EXPECT_EQ(a, "yumi/right");
+  for (const std::string& a : task_arms["Pick nut"]) EXPECT_EQ(a, "yumi/left");
+  EXPECT_EQ(task_arms["Put nut on thread, screw nut"].back(), "yumi/left+yumi/right");
   EXPECT_GT(r.cycle_time_s, 50.0);
   EXPECT_LT(r.cycle_time_s, 110.0);
 }

@@ -161,6 +161,36 @@ TEST(SkillTimings, SkillSpansOtherArmsStepsAndRevisitedStates) {
   EXPECT_EQ(t[4].arm, "yumi/right");
 }
 
+TEST(TaskTimings, StepsOfATaskNameAreOneRowWithEveryArmThatRanThem) {
+  RunResult r = TwoArmRun();
+  auto tag = [&](size_t i, const char* task, int id) {
+    r.steps[i].task = task;
+    r.steps[i].task_id = id;
+  };
+  tag(0, "Pick box", 0);               // left 0.0-0.5
+  tag(2, "Pick box", 0);               // left 0.5-1.2
+  tag(1, "Home right", 1);             // right 0.3-1.0
+  for (size_t i = 3; i < 6; ++i) tag(i, "Box in fixture", 2);  // the skill, 1.2-2.5
+  tag(7, "Box in fixture", 3);         // a second <task> of the same name: same row
+  r.steps[4].arm = "yumi/left+yumi/right";  // a two-arm skill's step names both arms
+  const std::vector<TaskTiming> t = TaskTimings(r);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].name, "Pick box");
+  EXPECT_DOUBLE_EQ(t[0].t_start, 0.0);
+  EXPECT_DOUBLE_EQ(t[0].t_end, 1.2);
+  EXPECT_EQ(t[0].steps, 2);
+  EXPECT_EQ(t[0].arms, std::vector<std::string>{"yumi/left"});
+  EXPECT_EQ(t[1].name, "Home right");
+  EXPECT_DOUBLE_EQ(t[1].duration, 0.7);
+  EXPECT_EQ(t[2].name, "Box in fixture");
+  EXPECT_EQ(t[2].steps, 4);
+  EXPECT_DOUBLE_EQ(t[2].t_start, 1.2);
+  EXPECT_DOUBLE_EQ(t[2].t_end, 3.1);
+  EXPECT_EQ(t[2].arms, (std::vector<std::string>{"yumi/left", "yumi/right"}));
+  // steps outside every task (the release) are in no row
+  for (const TaskTiming& row : t) EXPECT_TRUE(row.ok);
+}
+
 TEST(SkillTimings, ArmTotals) {
   const RunResult r = TwoArmRun();
   const std::vector<ArmTiming> a = ArmTimings(r);
