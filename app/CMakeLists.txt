@@ -4,10 +4,16 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets)
 set(CMAKE_AUTOMOC ON)
 add_library(fc_studio STATIC
   studio_document.cpp station_tree_model.cpp property_panel.cpp viewport.cpp main_window.cpp
-  studio_document.h station_tree_model.h property_panel.h viewport.h main_window.h)
+  studio_document.h station_tree_model.h property_panel.h viewport.h main_window.h
+  skill_composer.cpp skill_composer_widget.cpp library_browser.cpp
+  skill_composer.h skill_composer_widget.h library_browser.h
+  assembly_tree.cpp assembly_graph_view.cpp sequence_panel.cpp object_dialogs.cpp
+  assembly_tree.h assembly_graph_view.h sequence_panel.h object_dialogs.h)
 fc_target_defaults(fc_studio)
 # fc_render first on the link line (STACK-NOTES "Rendering": OSMesa before Qt's libOpenGL)
 target_link_libraries(fc_studio PUBLIC fc_render fc_sim fc_station tinyxml2::tinyxml2 Qt6::Widgets)
+# the skill composer and the library browser (skill loader, state machines, SkillLibrary)
+target_link_libraries(fc_studio PUBLIC fc_library fc_skills)
 
 add_executable(forcecell-studio main.cpp)
 fc_target_defaults(forcecell-studio)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 
 #include <QAction>
 #include <QActionGroup>
@@ -15,20 +16,90 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
+#include <QPixmap>
 #include <QPlainTextEdit>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
 #include <QTreeView>
 
+#include "app/assembly_graph_view.h"
+#include "app/library_browser.h"
 #include "app/property_panel.h"
+#include "app/sequence_panel.h"
+#include "app/skill_composer_widget.h"
 #include "app/viewport.h"
 
 namespace fc::studio {
 
 namespace {
 QString Q(const std::string& s) { return QString::fromStdString(s); }
+
+// Small drawn icons for the kinds of station objects (the style's standard icons have none).
+QIcon KindIcon(NewObjectKind k) {
+  QPixmap pm(32, 32);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  const QPen outline(QColor("#30343a"), 1.6);
+  p.setPen(outline);
+  switch (k) {
+    case NewObjectKind::kRobot:   // a base, two links and a gripper
+      p.setBrush(QColor("#b8bec6"));
+      p.drawRoundedRect(QRectF(6, 24, 20, 6), 2, 2);
+      p.setPen(QPen(QColor("#5d6670"), 5, Qt::SolidLine, Qt::RoundCap));
+      p.drawLine(QPointF(16, 24), QPointF(12, 12));
+      p.drawLine(QPointF(12, 12), QPointF(24, 8));
+      p.setPen(outline);
+      p.setBrush(QColor("#e8a33d"));
+      p.drawEllipse(QPointF(12, 12), 3, 3);
+      p.drawRect(QRectF(24, 5, 4, 7));
+      break;
+    case NewObjectKind::kSensor:  // a load cell with its force arrow
+      p.setBrush(QColor("#e07b39"));
+      p.drawRect(QRectF(7, 16, 18, 9));
+      p.drawEllipse(QRectF(7, 12, 18, 7));
+      p.setPen(QPen(QColor("#c01818"), 2.4));
+      p.drawLine(QPointF(16, 2), QPointF(16, 11));
+      p.drawLine(QPointF(12, 7), QPointF(16, 11));
+      p.drawLine(QPointF(20, 7), QPointF(16, 11));
+      break;
+    case NewObjectKind::kFixture: {  // a plate with a corner wall
+      p.setBrush(QColor("#aeb6c0"));
+      QPolygonF plate({QPointF(3, 22), QPointF(19, 28), QPointF(29, 20), QPointF(13, 15)});
+      p.drawPolygon(plate);
+      p.setBrush(QColor("#7d8894"));
+      p.drawPolygon(QPolygonF({QPointF(13, 15), QPointF(29, 20), QPointF(29, 12), QPointF(13, 7)}));
+      break;
+    }
+    case NewObjectKind::kPart: {  // a cube
+      p.setBrush(QColor("#7fa7d6"));
+      p.drawPolygon(QPolygonF({QPointF(6, 10), QPointF(16, 5), QPointF(26, 10), QPointF(16, 15)}));
+      p.setBrush(QColor("#4f7fb8"));
+      p.drawPolygon(QPolygonF({QPointF(6, 10), QPointF(16, 15), QPointF(16, 28), QPointF(6, 23)}));
+      p.setBrush(QColor("#3a6494"));
+      p.drawPolygon(QPolygonF({QPointF(16, 15), QPointF(26, 10), QPointF(26, 23), QPointF(16, 28)}));
+      break;
+    }
+    case NewObjectKind::kTool:    // a TCP: a cross in a circle
+      p.setBrush(Qt::NoBrush);
+      p.setPen(QPen(QColor("#24844a"), 2.2));
+      p.drawEllipse(QPointF(16, 16), 9, 9);
+      p.drawLine(QPointF(16, 3), QPointF(16, 29));
+      p.drawLine(QPointF(3, 16), QPointF(29, 16));
+      break;
+    case NewObjectKind::kMaterial:  // a swatch
+      p.setBrush(QColor("#c9a26b"));
+      p.drawRoundedRect(QRectF(5, 5, 22, 22), 4, 4);
+      p.setPen(QPen(QColor("#8a6a3b"), 1.4));
+      for (int i = 0; i < 3; ++i) p.drawLine(QPointF(8, 11 + 5 * i), QPointF(24, 9 + 5 * i));
+      break;
+  }
+  return QIcon(pm);
+}
 }  // namespace
 
 MainWindow::MainWindow(bool use_settings, bool interactive, QWidget* parent)
@@ -128,8 +199,78 @@ void MainWindow::BuildDocks() {
   log_dock->setObjectName("dock_messages");
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
+  assembly_ = new AssemblyGraphPanel(&doc_, interactive_, this);
+  assembly_->setObjectName("assembly_graph");
+  auto* assembly_dock = new QDockWidget("Assembly graph", this);
+  assembly_dock->setObjectName("dock_assembly_graph");
+  assembly_dock->setWidget(assembly_);
+  addDockWidget(Qt::BottomDockWidgetArea, assembly_dock);
+  splitDockWidget(log_dock, assembly_dock, Qt::Horizontal);
+
+  sequence_ = new SequencePanel(&doc_, this);
+  sequence_->setObjectName("sequence");
+  auto* sequence_dock = new QDockWidget("Sequence", this);
+  sequence_dock->setObjectName("dock_sequence");
+  sequence_dock->setWidget(sequence_);
+  addDockWidget(Qt::BottomDockWidgetArea, sequence_dock);
+  splitDockWidget(assembly_dock, sequence_dock, Qt::Horizontal);
+  // messages share the sequence's place: the assembly graph gets the width
+  tabifyDockWidget(sequence_dock, log_dock);
+  sequence_dock->raise();
+  connect(assembly_, &AssemblyGraphPanel::message, this, &MainWindow::OnPanelMessage);
+  connect(sequence_, &SequencePanel::message, this, &MainWindow::OnPanelMessage);
+
+  // the skill composer shares the bottom with the sequence; the library sits under the
+  // properties; both follow the document's library and station
+  composer_ = new SkillComposerWidget(this);
+  composer_->setObjectName("skill_composer");
+  composer_->SetInteractive(interactive_);
+  auto* composer_dock = new QDockWidget("Skill composer", this);
+  composer_dock->setObjectName("dock_skill_composer");
+  // its tables and state machine want more height than a bottom dock has: it scrolls
+  auto* composer_scroll = new QScrollArea(composer_dock);
+  composer_scroll->setWidgetResizable(true);
+  composer_scroll->setFrameShape(QFrame::NoFrame);
+  composer_scroll->setWidget(composer_);
+  composer_dock->setWidget(composer_scroll);
+  addDockWidget(Qt::BottomDockWidgetArea, composer_dock);
+  tabifyDockWidget(sequence_dock, composer_dock);
+  sequence_dock->raise();
+  library_ = new LibraryBrowser(this);
+  library_->setObjectName("library_browser");
+  auto* library_dock = new QDockWidget("Skill library", this);
+  library_dock->setObjectName("dock_skill_library");
+  auto* library_scroll = new QScrollArea(library_dock);
+  library_scroll->setWidgetResizable(true);
+  library_scroll->setFrameShape(QFrame::NoFrame);
+  library_scroll->setWidget(library_);
+  library_dock->setWidget(library_scroll);
+  addDockWidget(Qt::RightDockWidgetArea, library_dock);
+  tabifyDockWidget(props_dock, library_dock);
+  props_dock->raise();
+  composer_->SetLibrary(doc_.library_path());
+  library_->SetLibrary(doc_.library_path());
+  // "runnable on this station" and the composer's requirements follow the station's robots
+  // (their URDFs are loaded for that, so not on every edit)
+  auto follow_robots = [this, robots = std::make_shared<std::string>("-")] {
+    std::string now;
+    for (const RobotPlacementSpec& r : doc_.spec().robots) now += r.name + "=" + r.urdf + ";";
+    if (now == *robots) return;
+    *robots = now;
+    library_->SetStation(doc_.spec());
+    composer_->SetStation(doc_.spec());
+  };
+  follow_robots();
+  connect(&doc_, &StudioDocument::changed, this, follow_robots);
+
   resizeDocks({tree_dock, props_dock}, {330, 320}, Qt::Horizontal);
-  resizeDocks({log_dock}, {150}, Qt::Vertical);
+  resizeDocks({assembly_dock, sequence_dock}, {560, 640}, Qt::Horizontal);
+  resizeDocks({assembly_dock}, {370}, Qt::Vertical);
+}
+
+void MainWindow::OnPanelMessage(const QString& text, bool error) {
+  ShowMessage(text, error);
+  Log(text, error);
 }
 
 void MainWindow::FitTreeColumns() {
@@ -178,8 +319,56 @@ void MainWindow::BuildActions() {
   edit->addAction(a_undo);
   edit->addAction(a_redo);
   edit->addSeparator();
-  edit->addAction("Add &Frame", QKeySequence(Qt::CTRL | Qt::Key_F), this, [this] { AddFrame(); });
-  edit->addAction("Remove Frame", QKeySequence::Delete, this, [this] { RemoveFrame(); });
+  QAction* a_frame = edit->addAction("Add &Frame", QKeySequence(Qt::CTRL | Qt::Key_F), this, [this] { AddFrame(); });
+  a_frame->setObjectName("add_frame");
+  a_frame->setToolTip("Add a frame on the selected part, fixture, sensor or frame (Ctrl+F)");
+  QAction* a_remove = edit->addAction(st->standardIcon(QStyle::SP_TrashIcon), "&Remove Selected", QKeySequence::Delete,
+                                      this, [this] { RemoveSelected(); });
+  a_remove->setObjectName("remove_selected");
+  a_remove->setIconText("Remove");
+  a_remove->setToolTip("Remove the selected object (Del); refused while something refers to it");
+
+  QMenu* station = menuBar()->addMenu("&Station");
+  struct NewObject {
+    NewObjectKind kind;
+    const char* text;
+    const char* tip;
+    Qt::Key key;
+  };
+  std::vector<QAction*> add_actions;
+  for (const NewObject& n :
+       {NewObject{NewObjectKind::kRobot, "Add &Robot...", "Add a robot from a URDF (resource:robots/... or a file)",
+                  Qt::Key_R},
+        NewObject{NewObjectKind::kSensor, "Add &Sensor...",
+                  "Add an F/T sensor (on the table or a wrist) or an estimated one (from an arm's torques)", Qt::Key_S},
+        NewObject{NewObjectKind::kFixture, "Add F&ixture...", "Add a fixture (a box) on the table or a table sensor",
+                  Qt::Key_X},
+        NewObject{NewObjectKind::kPart, "Add &Part...", "Add a part (a box) with its mass, material and uncertainty",
+                  Qt::Key_P},
+        NewObject{NewObjectKind::kTool, "Add &Tool...", "Add a tool centre point on an arm's flange", Qt::Key_T},
+        NewObject{NewObjectKind::kMaterial, "Add &Material...", "Add a contact material (stiffness, damping, friction)",
+                  Qt::Key_M}}) {
+    const QKeySequence key(Qt::CTRL | Qt::ALT | n.key);
+    QAction* a = station->addAction(KindIcon(n.kind), n.text, key, this, [this, k = n.kind] { AddObject(k); });
+    a->setObjectName(QString("add_%1").arg(NewObjectKindName(n.kind)));
+    a->setToolTip(QString("%1 (%2)").arg(n.tip, key.toString()));
+    add_actions.push_back(a);
+  }
+  station->addSeparator();
+  station->addAction(a_remove);
+
+  QMenu* assembly = menuBar()->addMenu("&Assembly");
+  QAction* a_op = assembly_->add_action();
+  a_op->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O));
+  a_op->setShortcutContext(Qt::WindowShortcut);
+  a_op->setToolTip(a_op->toolTip() + " (Ctrl+Alt+O)");
+  assembly->addAction(a_op);
+  assembly->addAction(assembly_->edit_action());
+  assembly->addAction(assembly_->remove_action());
+  assembly->addSeparator();
+  assembly->addAction(sequence_->generate_action());
+  assembly->addAction(sequence_->up_action());
+  assembly->addAction(sequence_->down_action());
 
   QMenu* view = menuBar()->addMenu("&View");
   QToolBar* tb = addToolBar("Main");
@@ -192,6 +381,16 @@ void MainWindow::BuildActions() {
   tb->addAction(a_undo);
   tb->addAction(a_redo);
   tb->addSeparator();
+  QToolBar* tb_station = addToolBar("Station");
+  tb_station->setObjectName("toolbar_station");
+  tb_station->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  for (size_t i = 0; i < 4; ++i) {   // robot, sensor, fixture, part
+    add_actions[i]->setIconText(add_actions[i]->text().remove('&').remove("...").remove("Add "));
+    tb_station->addAction(add_actions[i]);
+  }
+  tb_station->addAction(a_remove);
+  tb_station->addSeparator();
+  tb_station->addAction(sequence_->generate_action());
   auto* views = new QActionGroup(this);
   struct V {
     const char* text;
@@ -323,15 +522,39 @@ void MainWindow::AddFrame() {
   if (r.ok) SelectItem({ItemKind::kFrame, f.name});
 }
 
-void MainWindow::RemoveFrame() {
-  if (selected_.kind != ItemKind::kFrame) {
-    ShowMessage("select a frame to remove", true);
-    return;
+EditResult MainWindow::RemoveSelected() {
+  if (!selected_.Valid() || selected_.kind == ItemKind::kArm) {
+    ShowMessage("select a robot, sensor, fixture, part, frame or tool to remove", true);
+    return EditResult::Error("nothing removable selected");
   }
   const std::string name = selected_.name;
-  const EditResult r = doc_.RemoveFrame(name);
-  ShowMessage(r.ok ? "removed frame " + Q(name) : Q(r.message), !r.ok);
-  Log(r.ok ? "removed frame " + Q(name) : Q(r.message), !r.ok);
+  const EditResult r = doc_.RemoveObject(name);
+  const QString what = QString("%1 %2").arg(ItemKindName(selected_.kind), Q(name));
+  ShowMessage(r.ok ? "removed " + what : Q(r.message), !r.ok);
+  Log(r.ok ? "removed " + what : Q(r.message), !r.ok);
+  return r;
+}
+
+void MainWindow::AddObject(NewObjectKind kind) {
+  if (!interactive_) return;   // tests drive AddObjectDialog and the document directly
+  AddObjectDialog d(&doc_, kind, this);
+  if (d.exec() != QDialog::Accepted) return;
+  const QString what = QString("%1 %2").arg(NewObjectKindName(kind), Q(d.object_name()));
+  ShowMessage("added " + what, false);
+  Log("added " + what);
+  const ItemKind k = kind == NewObjectKind::kRobot     ? ItemKind::kRobot
+                     : kind == NewObjectKind::kSensor  ? ItemKind::kSensor
+                     : kind == NewObjectKind::kFixture ? ItemKind::kFixture
+                     : kind == NewObjectKind::kPart    ? ItemKind::kPart
+                     : kind == NewObjectKind::kTool    ? ItemKind::kTool
+                                                       : ItemKind::kNone;
+  if (k != ItemKind::kNone) SelectItem({k, d.object_name()});
+}
+
+QAction* MainWindow::action(const QString& object_name) const {
+  for (QAction* a : findChildren<QAction*>())
+    if (a->objectName() == object_name) return a;
+  return nullptr;
 }
 
 bool MainWindow::MaybeDiscard() {

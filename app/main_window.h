@@ -1,12 +1,15 @@
 #pragma once
 // forcecell-studio's main window (RobotStudio's layout): the 3D viewport in the middle, the
-// station tree docked left, the property form right, messages at the bottom; menus File
-// (New, Open, Save, Save As, Quit), Edit (Undo, Redo, Add/Remove frame), View (front, top,
-// iso, side: keys 1-4); the status bar shows the units and the world point under the cursor.
-// The slots only call the document, the models and the viewport.
+// station tree docked left, the property form and the skill library right, the assembly
+// graph, the operation sequence, the skill composer and the messages at the bottom; menus File (New, Open, Save, Save As, Quit), Edit
+// (Undo, Redo, Add frame, Remove selected), Station (Add robot, sensor, fixture, part, tool,
+// material: dialogs in mm and degrees), Assembly (Add operation, Generate sequence), View
+// (front, top, iso, side: keys 1-4); the status bar shows the units and the world point
+// under the cursor. The slots only call the document, the models and the viewport.
 
 #include <QMainWindow>
 
+#include "app/object_dialogs.h"
 #include "app/station_tree_model.h"
 #include "app/studio_document.h"
 #include "backend/render/renderer.h"
@@ -18,7 +21,11 @@ class QTreeView;
 
 namespace fc::studio {
 
+class AssemblyGraphPanel;
+class LibraryBrowser;
 class PropertyPanel;
+class SkillComposerWidget;
+class SequencePanel;
 class Viewport;
 
 class MainWindow : public QMainWindow {
@@ -44,6 +51,18 @@ class MainWindow : public QMainWindow {
   QTreeView* tree() { return tree_; }
   PropertyPanel* properties() { return props_; }
   Viewport* viewport() { return viewport_; }
+  AssemblyGraphPanel* assembly_graph() { return assembly_; }
+  SequencePanel* sequence() { return sequence_; }
+  SkillComposerWidget* composer() { return composer_; }
+  LibraryBrowser* library() { return library_; }
+  // The menu and toolbar actions by object name ("add_robot", "add_sensor", "add_fixture",
+  // "add_part", "add_tool", "add_material", "remove_selected", "add_operation",
+  // "generate_sequence", ...); nullptr when there is none.
+  QAction* action(const QString& object_name) const;
+  // Adds an object through its dialog (interactive), or reports that there is none to show.
+  void AddObject(NewObjectKind kind);
+  // Removes the selected station object through the document.
+  EditResult RemoveSelected();
   QString status_message() const;
   QString cursor_text() const;
 
@@ -51,6 +70,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+
 
  private:
   void BuildActions();
@@ -61,7 +81,7 @@ class MainWindow : public QMainWindow {
   void ShowMessage(const QString& text, bool error);
   void OnTreeSelection();
   void AddFrame();
-  void RemoveFrame();
+  void OnPanelMessage(const QString& text, bool error);
 
   bool use_settings_, interactive_;
   StudioDocument doc_;
@@ -69,6 +89,10 @@ class MainWindow : public QMainWindow {
   QTreeView* tree_;
   PropertyPanel* props_;
   Viewport* viewport_;
+  AssemblyGraphPanel* assembly_;
+  SequencePanel* sequence_;
+  SkillComposerWidget* composer_;
+  LibraryBrowser* library_;
   QPlainTextEdit* log_;
   QLabel* message_;
   QLabel* cursor_;

@@ -8,6 +8,10 @@
 
 #include <tinyxml2.h>
 
+#include "backend/library/assembly_planner.h"
+#include "backend/library/default_library.h"
+#include "backend/library/skill_library.h"
+#include "backend/library/station_capabilities.h"
 #include "station/errors.h"
 
 namespace fc::studio {
@@ -38,6 +42,12 @@ FrameSpec* FindFrame(StationSpec* s, const std::string& name) {
 
 }  // namespace
 
+int AssemblySequence::Find(const std::string& operation) const {
+  for (size_t i = 0; i < steps.size(); ++i)
+    if (steps[i].operation == operation) return static_cast<int>(i);
+  return -1;
+}
+
 Vector3 RotationToRpy(const Matrix3& R) {
   // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin p
   const double p = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
@@ -67,6 +77,7 @@ StudioDocument::StudioDocument(QObject* parent) : QObject(parent) {
 void StudioDocument::Reset(StationSpec spec, std::shared_ptr<const StationModel> model,
                            std::string station_path, std::string project_folder) {
   undo_stack_.clear();
+  sequence_ = {};
   spec_ = std::move(spec);
   model_ = std::move(model);
   station_path_ = std::move(station_path);
@@ -179,16 +190,67 @@ std::string StudioDocument::DisplayName() const {
   return "untitled";
 }
 
-void StudioDocument::ApplySpec(const StationSpec& spec, std::shared_ptr<const StationModel> model) {
+void StudioDocument::ApplySpec(const StationSpec& spec, std::shared_ptr<const StationModel> model,
+                               const AssemblySequence& sequence) {
   spec_ = spec;
   model_ = std::move(model);
+  sequence_ = sequence;
   emit changed();
 }
+
+namespace {
+
+// The sequence PlanAssembly makes of `model` with `library` (InputError: the planner's refusal).
+AssemblySequence Plan(const StationModel& model, SkillLibrary& library, const std::string& name) {
+  const AssemblyPlan plan = PlanAssembly(model, library, name);
+  AssemblySequence seq;
+  seq.project_xml = plan.project_xml;
+  for (size_t i = 0; i < plan.order.size(); ++i) {
+    const AssemblyOperationSpec* op = nullptr;
+    for (const AssemblyOperationSpec& o : model.spec.assembly.operations)
+      if (o.id == plan.order[i]) op = &o;
+    FC_DEMAND(op != nullptr);
+    SequenceStep st;
+    st.operation = op->id;
+    st.moved = op->moved;
+    st.base = op->base;
+    st.part_frame = op->part_frame;
+    st.target_frame = op->target_frame;
+    st.skill = op->skill;
+    st.skill_version = op->skill_version;
+    if (st.skill_version == 0) {
+      // the latest, which the plan used (it names each version it used once)
+      for (const auto& [name, version] : plan.skills)
+        if (name == op->skill) st.skill_version = std::max(st.skill_version, version);
+    }
+    st.text = plan.steps[i];
+    seq.steps.push_back(st);
+  }
+  return seq;
+}
+
+}  // namespace
 
 EditResult StudioDocument::Execute(StationEditCommand* command) {
   std::unique_ptr<StationEditCommand> owned(command);
   try {
     owned->after_model_ = std::make_shared<const StationModel>(ValidateStationSpec(owned->after_));
+    if (owned->replans_) {
+      try {
+        SkillLibrary library = OpenLibrary(library_path_);
+        owned->after_sequence_ = Plan(*owned->after_model_, library, DisplayName());
+        owned->CheckSequence(owned->after_sequence_);
+      } catch (const InputError& e) {
+        if (owned->Refuses(e)) throw;
+        owned->after_sequence_ = sequence_;   // the edit is fine, the plan fails elsewhere
+        owned->after_sequence_.stale = !sequence_.Empty();
+      }
+      if (owned->after_sequence_ == sequence_ && WriteStationSpec(owned->after_) == WriteStationSpec(spec_))
+        return EditResult::Ok();   // planned as it is: nothing to do
+    } else {
+      owned->after_sequence_ = sequence_;
+      owned->after_sequence_.stale = !sequence_.Empty();
+    }
   } catch (const InputError& e) {
     return EditResult::Error(e.what(), e.field());
   } catch (const std::exception& e) {
@@ -196,6 +258,7 @@ EditResult StudioDocument::Execute(StationEditCommand* command) {
   }
   owned->before_ = spec_;
   owned->before_model_ = model_;
+  owned->before_sequence_ = sequence_;
   undo_stack_.push(owned.release());  // applies it (redo)
   return EditResult::Ok();
 }
@@ -236,11 +299,11 @@ EditResult StudioDocument::SetFixturePose(const std::string& f, const Isometry3&
 
 // ---- commands ---------------------------------------------------------------------------
 
-StationEditCommand::StationEditCommand(StudioDocument* doc, const QString& text, StationSpec after)
-    : QUndoCommand(text), doc_(doc), after_(std::move(after)) {}
+StationEditCommand::StationEditCommand(StudioDocument* doc, const QString& text, StationSpec after, bool replans)
+    : QUndoCommand(text), doc_(doc), after_(std::move(after)), replans_(replans) {}
 
-void StationEditCommand::undo() { doc_->ApplySpec(before_, before_model_); }
-void StationEditCommand::redo() { doc_->ApplySpec(after_, after_model_); }
+void StationEditCommand::undo() { doc_->ApplySpec(before_, before_model_, before_sequence_); }
+void StationEditCommand::redo() { doc_->ApplySpec(after_, after_model_, after_sequence_); }
 
 namespace {
 QString Q(const std::string& s) { return QString::fromStdString(s); }
@@ -258,6 +321,9 @@ void RequireNewName(const StationSpec& s, const std::string& name, const std::st
   for (const SensorSpec& x : s.sensors) clash(x.name, x.line, "sensor");
   for (const ToolSpec& x : s.tools) clash(x.name, x.line, "tool");
   for (const RobotPlacementSpec& x : s.robots) clash(x.name, x.line, "robot");
+  for (const MaterialSpec& x : s.materials) clash(x.name, x.line, "material");
+  for (const ForceEstimatorSpec& x : s.force_estimators) clash(x.name, x.line, "sensor");
+  for (const ThreadSpec& x : s.threads) clash(x.name, x.line, "thread");
 }
 
 StationSpec WithFrameAdded(const StationSpec& s0, const FrameSpec& f) {
@@ -355,5 +421,362 @@ SetPartPoseCommand::SetPartPoseCommand(StudioDocument* d, const std::string& n, 
     : StationEditCommand(d, "Move part " + Q(n), WithPartPose(d->spec(), n, X)) {}
 SetFixturePoseCommand::SetFixturePoseCommand(StudioDocument* d, const std::string& n, const Isometry3& X)
     : StationEditCommand(d, "Move fixture " + Q(n), WithFixturePose(d->spec(), n, X)) {}
+
+// ---- authoring ---------------------------------------------------------------------------
+
+namespace {
+
+std::string BaseDir(const StationSpec& s) {
+  return s.source_file.empty() ? fs::current_path().string()
+                               : fs::absolute(fs::path(s.source_file).parent_path()).string();
+}
+
+// A copy of the spec with `name` checked as a new object's name (field KIND[NAME]/@name).
+StationSpec WithNewName(const StationSpec& s0, const std::string& kind, const std::string& name) {
+  if (name.empty()) throw InputError(s0.source_file, 0, kind + "/@name", "a " + kind + " needs a name");
+  RequireNewName(s0, name, kind + "[" + name + "]/@name");
+  return s0;
+}
+
+template <class T>
+bool Erase(std::vector<T>* v, const std::string& name) {
+  const auto n = v->size();
+  v->erase(std::remove_if(v->begin(), v->end(), [&](const T& x) { return x.name == name; }), v->end());
+  return v->size() != n;
+}
+
+AssemblyOperationSpec* FindOperation(StationSpec* s, const std::string& id) {
+  for (AssemblyOperationSpec& op : s->assembly.operations)
+    if (op.id == id) return &op;
+  throw InputError(s->source_file, s->assembly.line, "assembly/operation",
+                   "no operation with id '" + id + "'");
+}
+
+// The operation as the file would hold it: the result defaults to the id.
+AssemblyOperationSpec Normalised(AssemblyOperationSpec op) {
+  if (op.result.empty()) op.result = op.id;
+  return op;
+}
+
+}  // namespace
+
+EditResult StudioDocument::AddMaterial(const MaterialSpec& m) {
+  StationSpec s;
+  try {
+    s = WithNewName(spec_, "material", m.name);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  s.materials.push_back(m);
+  return Execute(new AddObjectCommand(this, "material", m.name, std::move(s)));
+}
+
+EditResult StudioDocument::AddRobot(const RobotPlacementSpec& r0) {
+  StationSpec s;
+  RobotPlacementSpec r = r0;
+  try {
+    s = WithNewName(spec_, "robot", r.name);
+    if (r.urdf.empty()) throw InputError(s.source_file, 0, "robot[" + r.name + "]/@urdf", "a robot needs a URDF");
+    r.urdf = ResolvePath(r.urdf, BaseDir(s));
+    if (!fs::exists(r.urdf))
+      throw InputError(s.source_file, 0, "robot[" + r.name + "]/@urdf", "no such file '" + r.urdf + "'");
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  s.robots.push_back(r);
+  return Execute(new AddObjectCommand(this, "robot", r.name, std::move(s)));
+}
+
+EditResult StudioDocument::AddSensor(const SensorSpec& x) {
+  StationSpec s;
+  try {
+    s = WithNewName(spec_, "sensor", x.name);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  s.sensors.push_back(x);
+  return Execute(new AddObjectCommand(this, "sensor", x.name, std::move(s)));
+}
+
+EditResult StudioDocument::AddSensor(const ForceEstimatorSpec& x) {
+  StationSpec s;
+  try {
+    s = WithNewName(spec_, "sensor", x.name);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  s.force_estimators.push_back(x);
+  return Execute(new AddObjectCommand(this, "estimated sensor", x.name, std::move(s)));
+}
+
+EditResult StudioDocument::AddFixture(const FixtureSpec& f) {
+  StationSpec s;
+  try {
+    s = WithNewName(spec_, "fixture", f.name);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  s.fixtures.push_back(f);
+  return Execute(new AddObjectCommand(this, "fixture", f.name, std::move(s)));
+}
+
+EditResult StudioDocument::AddPart(const PartSpec& p) {
+  StationSpec s;
+  try {
+    s = WithNewName(spec_, "part", p.name);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  s.parts.push_back(p);
+  return Execute(new AddObjectCommand(this, "part", p.name, std::move(s)));
+}
+
+EditResult StudioDocument::AddTool(const ToolSpec& t) {
+  StationSpec s;
+  try {
+    s = WithNewName(spec_, "tool", t.name);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  s.tools.push_back(t);
+  return Execute(new AddObjectCommand(this, "tool", t.name, std::move(s)));
+}
+
+EditResult StudioDocument::RemoveObject(const std::string& name) {
+  EditResult r = Run<RemoveObjectCommand>(this, name);
+  // the validation names the first referrer's field; say what was refused
+  if (!r.ok && !r.field.empty() && r.field != "name")
+    r.message = "cannot remove '" + name + "': " + r.field + " refers to it (" + r.message + ")";
+  return r;
+}
+
+// ---- the assembly graph ------------------------------------------------------------------
+
+EditResult StudioDocument::SetProduct(const std::string& product) {
+  StationSpec s = spec_;
+  if (product.empty() && !s.assembly.Empty())
+    return EditResult::Error(s.source_file + ": assembly/@product: the product needs a name",
+                             "assembly/@product");
+  s.assembly.product = product;
+  return Execute(new AssemblyEditCommand(this, "Set product " + Q(product), std::move(s)));
+}
+
+namespace {
+void PutGrasp(StationSpec* s, const AssemblyGraspSpec& g) {
+  for (AssemblyGraspSpec& x : s->assembly.grasps)
+    if (x.part == g.part) {
+      x = g;
+      return;
+    }
+  s->assembly.grasps.push_back(g);
+}
+}  // namespace
+
+EditResult StudioDocument::SetGrasp(const AssemblyGraspSpec& g) {
+  StationSpec s = spec_;
+  PutGrasp(&s, g);
+  return Execute(new AssemblyEditCommand(this, "Grasp of " + Q(g.part), std::move(s)));
+}
+
+EditResult StudioDocument::RemoveGrasp(const std::string& part) {
+  StationSpec s = spec_;
+  const auto n = s.assembly.grasps.size();
+  std::erase_if(s.assembly.grasps, [&](const AssemblyGraspSpec& g) { return g.part == part; });
+  if (s.assembly.grasps.size() == n)
+    return EditResult::Error(s.source_file + ": assembly/grasp: no grasp of '" + part + "'", "assembly/grasp");
+  EditResult r = Execute(new AssemblyEditCommand(this, "Remove grasp of " + Q(part), std::move(s)));
+  if (!r.ok && !r.field.empty())
+    r.message = "cannot remove the grasp of '" + part + "': " + r.field + " needs it (" + r.message + ")";
+  return r;
+}
+
+EditResult StudioDocument::AddOperation(const AssemblyOperationSpec& op0, const AssemblyGraspSpec* grasp) {
+  const AssemblyOperationSpec op = Normalised(op0);
+  StationSpec s = spec_;
+  if (grasp != nullptr) PutGrasp(&s, *grasp);
+  if (op.id.empty())
+    return EditResult::Error(s.source_file + ": assembly/operation/@id: an operation needs an id",
+                             "assembly/operation/@id");
+  for (const AssemblyOperationSpec& x : s.assembly.operations)
+    if (x.id == op.id)
+      return EditResult::Error(s.source_file + ": assembly/operation[" + op.id + "]/@id: duplicate operation id '" +
+                                   op.id + "'",
+                               "assembly/operation[" + op.id + "]/@id");
+  s.assembly.operations.push_back(op);
+  return Execute(new AssemblyEditCommand(this, "Add operation " + Q(op.id), std::move(s)));
+}
+
+EditResult StudioDocument::EditOperation(const std::string& id, const AssemblyOperationSpec& op0,
+                                         const AssemblyGraspSpec* grasp) {
+  const AssemblyOperationSpec op = Normalised(op0);
+  StationSpec s = spec_;
+  if (grasp != nullptr) PutGrasp(&s, *grasp);
+  try {
+    AssemblyOperationSpec* old = FindOperation(&s, id);
+    const std::string old_result = old->result;
+    if (op.id.empty())
+      throw InputError(s.source_file, old->line, "assembly/operation[" + id + "]/@id", "an operation needs an id");
+    if (op.id != id)
+      for (const AssemblyOperationSpec& x : s.assembly.operations)
+        if (x.id == op.id)
+          throw InputError(s.source_file, old->line, "assembly/operation[" + id + "]/@id",
+                           "duplicate operation id '" + op.id + "'");
+    *old = op;
+    for (AssemblyOperationSpec& x : s.assembly.operations) {
+      if (&x == old) continue;
+      for (std::string& a : x.after)
+        if (a == id) a = op.id;
+      if (x.base == old_result) x.base = op.result;
+    }
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  return Execute(new AssemblyEditCommand(this, "Edit operation " + Q(op.id), std::move(s)));
+}
+
+EditResult StudioDocument::RemoveOperation(const std::string& id) {
+  StationSpec s = spec_;
+  try {
+    FindOperation(&s, id);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  std::erase_if(s.assembly.operations, [&](const AssemblyOperationSpec& op) { return op.id == id; });
+  EditResult r = Execute(new AssemblyEditCommand(this, "Remove operation " + Q(id), std::move(s)));
+  if (!r.ok && !r.field.empty())
+    r.message = "cannot remove operation '" + id + "': " + r.field + " builds on it (" + r.message + ")";
+  return r;
+}
+
+// ---- the sequence ------------------------------------------------------------------------
+
+EditResult StudioDocument::GenerateSequence() {
+  std::unique_ptr<StationEditCommand> c(new GenerateSequenceCommand(this));
+  return Execute(c.release());
+}
+
+EditResult StudioDocument::MoveSequenceStep(int from, int to) {
+  const int n = static_cast<int>(sequence_.steps.size());
+  if (sequence_.Empty())
+    return EditResult::Error("sequence: nothing planned yet: generate the sequence", "sequence");
+  if (sequence_.stale)
+    return EditResult::Error("sequence: the station changed since it was planned: generate the sequence again",
+                             "sequence");
+  if (from < 0 || from >= n || to < 0 || to >= n)
+    return EditResult::Error("sequence: step " + std::to_string(from + 1) + " to " + std::to_string(to + 1) +
+                                 ": the sequence has " + std::to_string(n) + " steps",
+                             "sequence");
+  if (from == to) return EditResult::Ok();
+  return Run<MoveSequenceStepCommand>(this, from, to);
+}
+
+EditResult StudioDocument::SetOperationSkill(const std::string& operation, const std::string& skill, int version) {
+  const std::string f = "assembly/operation[" + operation + "]/skill/@name";
+  try {
+    StationSpec s = spec_;
+    FindOperation(&s, operation);
+    SkillLibrary library = OpenLibrary(library_path_);
+    if (!library.Find(skill, version))
+      throw InputError(s.source_file, 0, f,
+                       "no skill '" + skill + "'" + (version ? " version " + std::to_string(version) : "") +
+                           " in the library " + library.path());
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  } catch (const std::exception& e) {
+    return EditResult::Error(e.what());
+  }
+  EditResult r = Run<SetOperationSkillCommand>(this, operation, skill, version, true);
+  if (!r.ok && r.field.find("/skill/bind") != std::string::npos)
+    r = Run<SetOperationSkillCommand>(this, operation, skill, version, false);
+  return r;
+}
+
+std::vector<std::string> StudioDocument::RunnableSkills() const {
+  std::vector<std::string> names;
+  try {
+    SkillLibrary library = OpenLibrary(library_path_);
+    for (const SkillRecord& r : library.RunnableOn(DeriveCapabilities(spec_))) names.push_back(r.name);
+  } catch (const std::exception&) {  // no library: nothing to offer (Generate says why)
+  }
+  return names;
+}
+
+// ---- the authoring and assembly commands -----------------------------------------------
+
+namespace {
+
+StationSpec WithObjectRemoved(const StationSpec& s0, const std::string& name) {
+  StationSpec s = s0;
+  const bool found = Erase(&s.materials, name) || Erase(&s.robots, name) || Erase(&s.sensors, name) ||
+                     Erase(&s.force_estimators, name) || Erase(&s.fixtures, name) || Erase(&s.parts, name) ||
+                     Erase(&s.frames, name) || Erase(&s.tools, name) || Erase(&s.threads, name);
+  if (!found) throw InputError(s.source_file, 0, "name", "no object named '" + name + "'");
+  return s;
+}
+
+// The step order with step `from` moved to `to`.
+std::vector<std::string> MovedOrder(const AssemblySequence& seq, int from, int to) {
+  std::vector<std::string> order;
+  for (const SequenceStep& st : seq.steps) order.push_back(st.operation);
+  const std::string moved = order[from];
+  order.erase(order.begin() + from);
+  order.insert(order.begin() + to, moved);
+  return order;
+}
+
+// The operations in that order: the planner keeps document order where the graph leaves the
+// order open.
+StationSpec WithOrder(const StationSpec& s0, const std::vector<std::string>& order) {
+  StationSpec s = s0;
+  std::vector<AssemblyOperationSpec> ops;
+  for (const std::string& id : order) ops.push_back(*FindOperation(&s, id));
+  for (const AssemblyOperationSpec& op : s.assembly.operations)
+    if (std::find(order.begin(), order.end(), op.id) == order.end()) ops.push_back(op);
+  s.assembly.operations = ops;
+  return s;
+}
+
+StationSpec WithSkill(const StationSpec& s0, const std::string& id, const std::string& skill, int version,
+                      bool keep_binds) {
+  StationSpec s = s0;
+  AssemblyOperationSpec* op = FindOperation(&s, id);
+  op->skill = skill;
+  op->skill_version = version;
+  if (!keep_binds) op->binds.clear();
+  return s;
+}
+
+}  // namespace
+
+AddObjectCommand::AddObjectCommand(StudioDocument* d, const QString& what, const std::string& name, StationSpec after)
+    : StationEditCommand(d, "Add " + what + " " + Q(name), std::move(after)) {}
+RemoveObjectCommand::RemoveObjectCommand(StudioDocument* d, const std::string& name)
+    : StationEditCommand(d, "Remove " + Q(name), WithObjectRemoved(d->spec(), name)) {}
+GenerateSequenceCommand::GenerateSequenceCommand(StudioDocument* d)
+    : StationEditCommand(d, "Generate sequence", d->spec(), /*replans=*/true) {}
+MoveSequenceStepCommand::MoveSequenceStepCommand(StudioDocument* d, int from, int to)
+    : StationEditCommand(d, "Move step " + QString::number(from + 1) + " to " + QString::number(to + 1),
+                         WithOrder(d->spec(), MovedOrder(d->sequence(), from, to)), /*replans=*/true),
+      wanted_(MovedOrder(d->sequence(), from, to)),
+      source_file_(d->spec().source_file) {}
+
+void MoveSequenceStepCommand::CheckSequence(const AssemblySequence& planned) const {
+  for (size_t k = 0; k < wanted_.size() && k < planned.steps.size(); ++k) {
+    if (planned.steps[k].operation == wanted_[k]) continue;
+    throw InputError(source_file_, 0, "assembly/operation[" + wanted_[k] + "]",
+                     "'" + wanted_[k] + "' cannot come before '" + planned.steps[k].operation +
+                         "': the assembly graph orders it after it (its base, a result or after)");
+  }
+}
+
+SetOperationSkillCommand::SetOperationSkillCommand(StudioDocument* d, const std::string& id, const std::string& skill,
+                                                   int version, bool keep_binds)
+    : StationEditCommand(d, "Skill of " + Q(id) + ": " + Q(skill), WithSkill(d->spec(), id, skill, version, keep_binds),
+                         /*replans=*/true),
+      field_prefix_("assembly/operation[" + id + "]") {}
+
+bool SetOperationSkillCommand::Refuses(const InputError& e) const {
+  return e.field().rfind(field_prefix_, 0) == 0 || e.field().empty();
+}
 
 }  // namespace fc::studio

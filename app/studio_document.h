@@ -17,6 +17,11 @@
 
 #include "station/station.h"
 
+namespace fc {
+class InputError;
+class SkillLibrary;
+}
+
 namespace fc::studio {
 
 // What an edit or a file operation did: ok, or the message (file:line: field: why) and the
@@ -29,6 +34,32 @@ struct EditResult {
   static EditResult Error(std::string message, std::string field = {}) {
     return {false, std::move(message), std::move(field)};
   }
+};
+
+// One step of the planned sequence (thesis Fig. 6.5): an operation of the assembly graph and
+// the library skill that does its mating, as PlanAssembly made it.
+struct SequenceStep {
+  std::string operation;                   // assembly operation id
+  std::string moved, base;                 // the part brought and what it goes onto
+  std::string part_frame, target_frame;    // the relation: these frames coincide
+  std::string skill;                       // library skill name
+  int skill_version = 0;                   // the version the plan uses (resolved, >= 1)
+  std::string text;                        // the planner's line for the step
+  bool operator==(const SequenceStep&) const = default;
+};
+
+// The operation sequence the document holds: what PlanAssembly returned for the station as
+// it was when planned (the steps in execution order, the project it makes). Its order and
+// skills are kept in the station itself (the operations' document order, which the planner
+// follows among operations the graph leaves unordered, and each operation's <skill>), so a
+// saved station plans to the same sequence again.
+struct AssemblySequence {
+  std::vector<SequenceStep> steps;
+  std::string project_xml;                 // the planned program (AssemblyPlan::project_xml)
+  bool stale = false;                      // the station changed after it was planned
+  bool Empty() const { return steps.empty(); }
+  int Find(const std::string& operation) const;  // step index, -1 when absent
+  bool operator==(const AssemblySequence&) const = default;
 };
 
 // Roll-pitch-yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (the station files' rpy_deg convention,
@@ -56,6 +87,7 @@ class StudioDocument : public QObject {
   EditResult SaveAs(const std::string& folder);
 
   const StationSpec& spec() const { return spec_; }
+  const AssemblySequence& sequence() const { return sequence_; }
   std::shared_ptr<const StationModel> model() const { return model_; }
   const std::string& station_path() const { return station_path_; }   // "" : never saved
   const std::string& project_folder() const { return project_folder_; }
@@ -74,12 +106,62 @@ class StudioDocument : public QObject {
   EditResult SetPartPose(const std::string& part, const Isometry3& X_WP);
   EditResult SetFixturePose(const std::string& fixture, const Isometry3& X_MF);
 
+  // Authoring a station from empty. Each object takes a name no other object has (the
+  // station's one namespace). A robot's urdf may be "resource:robots/..." or a path
+  // (relative: to the station's folder); it is stored resolved.
+  EditResult AddMaterial(const MaterialSpec& material);
+  EditResult AddRobot(const RobotPlacementSpec& robot);
+  EditResult AddSensor(const SensorSpec& sensor);                // F/T: world or robot/arm
+  EditResult AddSensor(const ForceEstimatorSpec& estimated);     // estimated: robot/arm
+  EditResult AddFixture(const FixtureSpec& fixture);
+  EditResult AddPart(const PartSpec& part);
+  EditResult AddTool(const ToolSpec& tool);
+  // Removes the object of that name, whatever it is (material, robot, sensor, fixture, part,
+  // frame, tool, thread). Refused while something refers to it: the message and the field
+  // name the referrer (e.g. "fixture[corner_fixture]/@mount").
+  EditResult RemoveObject(const std::string& name);
+
+  // The assembly graph (thesis 6.2, StationSpec::assembly).
+  EditResult SetProduct(const std::string& product);
+  // Adds the grasp of grasp.part, or replaces the one it has.
+  EditResult SetGrasp(const AssemblyGraspSpec& grasp);
+  EditResult RemoveGrasp(const std::string& part);
+  // An operation; its result defaults to its id. With `grasp`, the moved part's grasp is set
+  // in the same edit (one undo step).
+  EditResult AddOperation(const AssemblyOperationSpec& operation, const AssemblyGraspSpec* grasp = nullptr);
+  // Replaces operation `id` (the new one may have another id: `after` lists and bases that
+  // name the old id or result follow it).
+  EditResult EditOperation(const std::string& id, const AssemblyOperationSpec& operation,
+                           const AssemblyGraspSpec* grasp = nullptr);
+  // Refused while another operation builds on it (its base or its after).
+  EditResult RemoveOperation(const std::string& id);
+
+  // ---- the operation sequence (thesis 6.2-6.4, backend/library/assembly_planner) --------
+  // The skill library the planner takes skills from ("" : the user's default library).
+  void SetLibraryPath(const std::string& path) { library_path_ = path; }
+  const std::string& library_path() const { return library_path_; }
+  // Plans the current station's assembly graph with the library (as `forcecell plan` does)
+  // and, when it plans, makes the result the document's sequence (undoable). The planner's
+  // refusal (no operations, a cycle, no skill chosen, a skill the station cannot run) is
+  // returned with its field and leaves the document as it was.
+  EditResult GenerateSequence();
+  // Moves a step of the sequence to position `to` (0-based). Refused when the assembly
+  // graph orders the operations otherwise (naming the operation that must come first).
+  EditResult MoveSequenceStep(int from, int to);
+  // Picks the library skill of an operation (version 0: the latest) and plans again.
+  // Bindings naming frame or tool ids the new skill lacks are dropped, so that the planner
+  // binds its only frame to the relation's target and its only tool to the held part.
+  EditResult SetOperationSkill(const std::string& operation, const std::string& skill, int version = 0);
+  // Skills of the library this station can run (names, sorted), for the sequence's combos.
+  std::vector<std::string> RunnableSkills() const;
+
   // Validates the spec a command makes and, when it compiles, pushes the command (which
   // applies it). The command is deleted either way.
   EditResult Execute(class StationEditCommand* command);
 
-  // Used by the commands: replaces spec and model (already validated).
-  void ApplySpec(const StationSpec& spec, std::shared_ptr<const StationModel> model);
+  // Used by the commands: replaces spec, model (already validated) and sequence.
+  void ApplySpec(const StationSpec& spec, std::shared_ptr<const StationModel> model,
+                 const AssemblySequence& sequence);
 
  signals:
   // The spec changed (edit, undo, redo, open, new).
@@ -93,25 +175,40 @@ class StudioDocument : public QObject {
 
   StationSpec spec_;
   std::shared_ptr<const StationModel> model_;
+  AssemblySequence sequence_;
+  std::string library_path_;
   std::string station_path_;
   std::string project_folder_;
   QUndoStack undo_stack_;
 };
 
-// An edit: the spec before and after, the model compiled from `after` (filled by Execute).
+// An edit: the spec before and after, the model compiled from `after` (filled by Execute),
+// and the sequence before and after. A command that `replans` gets the sequence planned
+// from `after` (a refusal of the planner refuses the edit); any other leaves the sequence as
+// it was, marked stale when there is one.
 class StationEditCommand : public QUndoCommand {
  public:
-  StationEditCommand(StudioDocument* doc, const QString& text, StationSpec after);
+  StationEditCommand(StudioDocument* doc, const QString& text, StationSpec after, bool replans = false);
   void undo() override;
   void redo() override;
 
   const StationSpec& after() const { return after_; }
+
+ protected:
+  // Called by Execute with the sequence planned from `after` (replanning commands only);
+  // throws InputError to refuse the edit.
+  virtual void CheckSequence(const AssemblySequence&) const {}
+  // Whether the planner's refusal refuses the edit; false: the edit is applied and the
+  // sequence kept, marked stale (the plan fails on something else).
+  virtual bool Refuses(const InputError&) const { return true; }
 
  private:
   friend class StudioDocument;
   StudioDocument* doc_;
   StationSpec before_, after_;
   std::shared_ptr<const StationModel> before_model_, after_model_;
+  AssemblySequence before_sequence_, after_sequence_;
+  bool replans_;
 };
 
 class AddFrameCommand : public StationEditCommand {
@@ -145,6 +242,47 @@ class SetPartPoseCommand : public StationEditCommand {
 class SetFixturePoseCommand : public StationEditCommand {
  public:
   SetFixturePoseCommand(StudioDocument* doc, const std::string& fixture, const Isometry3& X_MF);
+};
+
+class AddObjectCommand : public StationEditCommand {
+ public:
+  // `what` names the kind for the undo text ("robot", "part", ...).
+  AddObjectCommand(StudioDocument* doc, const QString& what, const std::string& name, StationSpec after);
+};
+class RemoveObjectCommand : public StationEditCommand {
+ public:
+  RemoveObjectCommand(StudioDocument* doc, const std::string& name);
+};
+class AssemblyEditCommand : public StationEditCommand {
+ public:
+  using StationEditCommand::StationEditCommand;
+};
+class GenerateSequenceCommand : public StationEditCommand {
+ public:
+  explicit GenerateSequenceCommand(StudioDocument* doc);
+};
+class MoveSequenceStepCommand : public StationEditCommand {
+ public:
+  MoveSequenceStepCommand(StudioDocument* doc, int from, int to);
+
+ protected:
+  void CheckSequence(const AssemblySequence& planned) const override;
+
+ private:
+  std::vector<std::string> wanted_;   // operation ids in the requested order
+  std::string source_file_;
+};
+class SetOperationSkillCommand : public StationEditCommand {
+ public:
+  SetOperationSkillCommand(StudioDocument* doc, const std::string& operation, const std::string& skill,
+                           int version, bool keep_binds);
+
+ protected:
+  // Only a refusal about this operation refuses the pick (another may still lack a skill).
+  bool Refuses(const InputError& e) const override;
+
+ private:
+  std::string field_prefix_;
 };
 
 }  // namespace fc::studio

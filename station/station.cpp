@@ -486,6 +486,39 @@ std::string WriteStationSpec(const StationSpec& spec) {
       << FormatNumber(t.running_torque) << "\" friction=\"" << FormatNumber(t.friction)
       << "\" mean_radius=\"" << FormatNumber(t.mean_radius) << "\"/>\n";
   }
+  const AssemblySpec& as = spec.assembly;
+  if (!as.product.empty() || !as.grasps.empty() || !as.operations.empty()) {
+    s << "  <assembly product=\"" << as.product << "\">\n";
+    for (const AssemblyGraspSpec& g : as.grasps)
+      s << "    <grasp part=\"" << g.part << "\" frame=\"" << g.frame << "\" tool=\"" << g.tool
+        << "\" approach=\"" << FormatNumber(g.approach) << "\"/>\n";
+    for (const AssemblyOperationSpec& op : as.operations) {
+      s << "    <operation id=\"" << op.id << "\" moved=\"" << op.moved << "\" base=\"" << op.base << "\"";
+      if (!op.result.empty() && op.result != op.id) s << " result=\"" << op.result << "\"";
+      if (!op.after.empty()) {
+        s << " after=\"";
+        for (size_t i = 0; i < op.after.size(); ++i) s << (i ? " " : "") << op.after[i];
+        s << "\"";
+      }
+      s << ">\n      <relation frame=\"" << op.part_frame << "\" target=\"" << op.target_frame
+        << "\" tolerance=\"" << FormatNumber(op.tolerance) << "\"/>\n";
+      if (!op.skill.empty() || !op.sensor.empty() || !op.start.empty() || !op.binds.empty()) {
+        s << "      <skill name=\"" << op.skill << "\"";
+        if (op.skill_version != 0) s << " version=\"" << op.skill_version << "\"";
+        s << " sensor=\"" << op.sensor << "\"";
+        if (!op.start.empty()) s << " start=\"" << op.start << "\"";
+        s << " start_offset=\"" << FormatVector(op.start_offset) << "\">\n";
+        for (const AssemblyBindSpec& b : op.binds) {
+          s << "        <bind " << (b.frame.empty() ? "tool=\"" + b.tool : "frame=\"" + b.frame) << "\" ";
+          s << (b.part_frame.empty() ? "to=\"" + b.to : "part_frame=\"" + b.part_frame) << "\"/>\n";
+        }
+        s << "      </skill>\n";
+      }
+      if (!op.retract.empty()) s << "      <retract frame=\"" << op.retract << "\"/>\n";
+      s << "    </operation>\n";
+    }
+    s << "  </assembly>\n";
+  }
   s << "</station>\n";
   return s.str();
 }
@@ -695,8 +728,11 @@ StationModel CompileStation(StationSpec spec) {
       throw InputError(file, g.line, f + "/@frame", "'" + g.frame + "' is not attached to " + g.part);
     if (!model.FindTool(g.tool)) throw InputError(file, g.line, f + "/@tool", "no tool named '" + g.tool + "'");
   }
-  std::set<std::string> results;
-  for (const AssemblyOperationSpec& op : as.operations) results.insert(op.result);
+  std::set<std::string> results, ids;
+  for (const AssemblyOperationSpec& op : as.operations) {
+    results.insert(op.result);
+    ids.insert(op.id);
+  }
   for (const AssemblyOperationSpec& op : as.operations) {
     const std::string f = "assembly/operation[" + op.id + "]";
     if (!model.FindPart(op.moved))
@@ -705,6 +741,9 @@ StationModel CompileStation(StationSpec spec) {
         op.base != "world")
       throw InputError(file, op.line, f + "/@base",
                        "'" + op.base + "' is no fixture, part or operation result");
+    for (const std::string& a : op.after)
+      if (!ids.count(a))   // an order through itself is a cycle, which the planner reports
+        throw InputError(file, op.line, f + "/@after", "no operation named '" + a + "'");
     need_frame(op.part_frame, op.line, f + "/relation/@frame");
     if (model.FindFrame(op.part_frame)->attached_to != op.moved)
       throw InputError(file, op.line, f + "/relation/@frame",

@@ -1,0 +1,216 @@
+#include "app/sequence_panel.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QHeaderView>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QMimeData>
+#include <QStyle>
+#include <QTableWidget>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+namespace fc::studio {
+
+namespace {
+QString Q(const std::string& s) { return QString::fromStdString(s); }
+// the library browser's drag format (library_browser.h kSkillMimeType)
+constexpr const char* kSkillMime = "application/x-forcecell-skill";
+enum Column { kStep, kOperation, kMoves, kSkill, kPlan, kColumns };
+}  // namespace
+
+SequencePanel::SequencePanel(StudioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  auto* bar = new QToolBar(this);
+  bar->setObjectName("sequence_toolbar");
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  bar->setIconSize(QSize(16, 16));
+  generate_ = bar->addAction(style()->standardIcon(QStyle::SP_BrowserReload), "Generate");
+  generate_->setObjectName("generate_sequence");
+  generate_->setShortcut(QKeySequence(Qt::Key_F7));
+  generate_->setShortcutContext(Qt::WindowShortcut);
+  generate_->setToolTip("Plan the assembly graph into a sequence of operations with the skill library (F7)");
+  bar->addSeparator();
+  up_ = bar->addAction(style()->standardIcon(QStyle::SP_ArrowUp), "Up");
+  up_->setObjectName("step_up");
+  up_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Up));
+  up_->setToolTip("Move the selected step earlier (Ctrl+Shift+Up); refused where the assembly graph orders it");
+  down_ = bar->addAction(style()->standardIcon(QStyle::SP_ArrowDown), "Down");
+  down_->setObjectName("step_down");
+  down_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Down));
+  down_->setToolTip("Move the selected step later (Ctrl+Shift+Down)");
+  for (QAction* a : {up_, down_}) a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  layout->addWidget(bar);
+
+  table_ = new QTableWidget(0, kColumns, this);
+  table_->setObjectName("sequence_table");
+  table_->setHorizontalHeaderLabels({"#", "Operation", "Moves", "Mating skill", "Plan"});
+  table_->verticalHeader()->setVisible(false);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setAlternatingRowColors(true);
+  table_->setWordWrap(false);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setAcceptDrops(true);
+  table_->viewport()->setAcceptDrops(true);
+  table_->viewport()->installEventFilter(this);
+  layout->addWidget(table_, 1);
+  status_ = new QLabel(this);
+  status_->setObjectName("sequence_status");
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(status_);
+
+  connect(generate_, &QAction::triggered, this, [this] { Generate(); });
+  connect(up_, &QAction::triggered, this, [this] { MoveCurrent(-1); });
+  connect(down_, &QAction::triggered, this, [this] { MoveCurrent(+1); });
+  connect(table_, &QTableWidget::currentCellChanged, this, [this] { UpdateActions(); });
+  connect(doc_, &StudioDocument::changed, this, [this] {
+    error_.clear();
+    Rebuild();
+  });
+  Rebuild();
+}
+
+QComboBox* SequencePanel::skill_combo(int row) const {
+  return qobject_cast<QComboBox*>(table_->cellWidget(row, kSkill));
+}
+
+QString SequencePanel::status() const { return status_->text(); }
+int SequencePanel::current_step() const { return table_->currentRow(); }
+
+void SequencePanel::ShowResult(const EditResult& r, const QString& ok_text) {
+  if (r.ok) {
+    emit message(ok_text, false);
+    return;
+  }
+  error_ = Q(r.message);
+  Rebuild();
+  emit message(error_, true);
+}
+
+EditResult SequencePanel::Generate() {
+  const EditResult r = doc_->GenerateSequence();
+  ShowResult(r, QString("planned %1 steps").arg(doc_->sequence().steps.size()));
+  return r;
+}
+
+EditResult SequencePanel::MoveCurrent(int delta) {
+  const int row = current_step();
+  if (row < 0) {
+    const EditResult r = EditResult::Error("select a step to move", "sequence");
+    ShowResult(r, {});
+    return r;
+  }
+  const int to = row + delta;
+  const EditResult r = doc_->MoveSequenceStep(row, to);
+  ShowResult(r, QString("moved step %1 to %2").arg(row + 1).arg(to + 1));
+  if (r.ok) table_->setCurrentCell(to, kOperation);
+  return r;
+}
+
+EditResult SequencePanel::PickSkill(int row, const QString& skill, int version) {
+  const auto& steps = doc_->sequence().steps;
+  if (row < 0 || row >= static_cast<int>(steps.size())) return EditResult::Error("no such step", "sequence");
+  const std::string op = steps[row].operation;
+  const EditResult r = doc_->SetOperationSkill(op, skill.toStdString(), version);
+  ShowResult(r, "skill of " + Q(op) + ": " + skill);
+  if (!r.ok) Rebuild();   // the combo shows the skill the step has again
+  return r;
+}
+
+void SequencePanel::UpdateActions() {
+  const int row = current_step(), n = table_->rowCount();
+  const bool fresh = !doc_->sequence().Empty() && !doc_->sequence().stale;
+  up_->setEnabled(fresh && row > 0);
+  down_->setEnabled(fresh && row >= 0 && row + 1 < n);
+}
+
+void SequencePanel::Rebuild() {
+  rebuilding_ = true;
+  const int keep = table_->currentRow();
+  const AssemblySequence& seq = doc_->sequence();
+  table_->clearContents();
+  table_->setRowCount(static_cast<int>(seq.steps.size()));
+  QStringList runnable;
+  if (!seq.Empty())
+    for (const std::string& s : doc_->RunnableSkills()) runnable << Q(s);
+  for (int i = 0; i < static_cast<int>(seq.steps.size()); ++i) {
+    const SequenceStep& st = seq.steps[i];
+    auto item = [&](int col, const QString& text) {
+      auto* it = new QTableWidgetItem(text);
+      it->setToolTip(Q(st.text));
+      if (seq.stale) it->setForeground(QColor("#8a8a8a"));
+      table_->setItem(i, col, it);
+    };
+    item(kStep, QString::number(i + 1));
+    item(kOperation, Q(st.operation));
+    item(kMoves, Q(st.moved + " \u2192 " + st.base));
+    item(kPlan, Q(st.text.substr(st.text.find(": ") == std::string::npos ? 0 : st.text.find(": ") + 2)));
+    auto* combo = new QComboBox(table_);
+    combo->setObjectName(QString("skill_%1").arg(i));
+    QStringList items = runnable;
+    if (!items.contains(Q(st.skill))) items.prepend(Q(st.skill));
+    combo->addItems(items);
+    combo->setCurrentText(Q(st.skill));
+    combo->setToolTip(QString("The library skill that does the mating of %1 (now %2 v%3)")
+                          .arg(Q(st.operation), Q(st.skill))
+                          .arg(st.skill_version));
+    connect(combo, &QComboBox::activated, this, [this, i, combo] {
+      if (!rebuilding_ && combo->currentText().toStdString() != doc_->sequence().steps[i].skill)
+        PickSkill(i, combo->currentText());
+    });
+    table_->setCellWidget(i, kSkill, combo);
+  }
+  table_->resizeColumnsToContents();
+  table_->setColumnWidth(kSkill, std::max(table_->columnWidth(kSkill), 150));
+  if (keep >= 0 && keep < table_->rowCount()) table_->setCurrentCell(keep, kOperation);
+  QString text, colour = "#333";
+  if (!error_.isEmpty()) {
+    text = error_;
+    colour = "#c01818";
+  } else if (seq.Empty()) {
+    text = "No sequence yet: Generate plans the assembly graph with the skill library.";
+    colour = "#666";
+  } else if (seq.stale) {
+    text = "The station changed since this was planned: Generate again.";
+    colour = "#b06000";
+  } else {
+    text = QString("%1 steps planned; each picks its part by position, runs its skill, releases and retracts.")
+               .arg(seq.steps.size());
+    colour = "#24844a";
+  }
+  status_->setText(text);
+  status_->setStyleSheet(QString("color: %1; padding: 3px;").arg(colour));
+  rebuilding_ = false;
+  UpdateActions();
+}
+
+bool SequencePanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != table_->viewport()) return QWidget::eventFilter(watched, event);
+  if (event->type() == QEvent::DragEnter || event->type() == QEvent::DragMove) {
+    auto* e = static_cast<QDropEvent*>(event);
+    if (e->mimeData()->hasFormat(kSkillMime) && table_->rowAt(e->position().toPoint().y()) >= 0) {
+      e->acceptProposedAction();
+      return true;
+    }
+  } else if (event->type() == QEvent::Drop) {
+    auto* e = static_cast<QDropEvent*>(event);
+    const int row = table_->rowAt(e->position().toPoint().y());
+    const QJsonObject o = QJsonDocument::fromJson(e->mimeData()->data(kSkillMime)).object();
+    if (row >= 0 && o.contains("name")) {
+      PickSkill(row, o.value("name").toString(), o.value("version").toInt());
+      e->acceptProposedAction();
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+}  // namespace fc::studio
