@@ -295,17 +295,20 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
       << "\" rgba=\"0.3 0.3 0.35 1\" " << kEnvCollision << "/>\n";
     // Everything standing on the sensor is a child of the body that carries the site, so
     // the site measures the whole wrench that passes through the sensor.
-    bool any = false;
-    for (const FixtureSpec& f : st.spec.fixtures) {
-      if (f.mount != s.name) continue;
-      FC_DEMAND(!any);  // one fixture per sensor in this version
-      any = true;
-      emit_fixture(f, Isometry3(Eigen::Translation3d(0, 0, s.height)) * f.X_MF, "      ", true,
-                   "ft/" + s.name);
-    }
-    if (!any)
+    std::vector<const FixtureSpec*> on;
+    for (const FixtureSpec& f : st.spec.fixtures)
+      if (f.mount == s.name) on.push_back(&f);
+    if (on.size() == 1) {
+      // one fixture: the site in its body (its mount is the sensor's plate)
+      emit_fixture(*on[0], Isometry3(Eigen::Translation3d(0, 0, s.height)) * on[0]->X_MF, "      ",
+                   true, "ft/" + s.name);
+    } else {
+      // none or several: a plate on the sensor carries the site and the fixtures stand on it
       x << "      <body name=\"sensor/" << s.name << "/plate\" pos=\"0 0 " << Num(s.height)
-        << "\"><site name=\"ft/" << s.name << "\" size=\"0.005\"/></body>\n";
+        << "\"><site name=\"ft/" << s.name << "\" size=\"0.005\"/>\n";
+      for (const FixtureSpec* f : on) emit_fixture(*f, f->X_MF, "        ", false, "");
+      x << "      </body>\n";
+    }
     x << "    </body>\n";
   }
   for (const FixtureSpec& f : st.spec.fixtures)

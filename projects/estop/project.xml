@@ -1,12 +1,14 @@
 <?xml version="1.0"?>
 <project version="1" name="estop">
-  <description>The emergency stop button of thesis 3.3 on YuMi, the red-button subassembly
-  from the trays to the intermediate storage: both arms pick at the same time (case, button),
-  the case goes into its pocket and is aligned against the wall, the right arm inserts the
-  button with the tilted peg-in-hole while the left arm picks a nut (pushed into place from
-  both sides), the right arm lifts the case on the button and turns it thread up, both arms
-  screw the nut on with the recovery of Fig. 3.14 and the side-force end condition, and the
-  right arm turns it back and puts it into the intermediate storage.</description>
+  <description>The emergency stop button of thesis 3.3 on YuMi, the sequence of Table 3.1 in
+  one run: both arms pick at the same time (case, button), the case goes into its pocket and
+  is aligned into its corner, the right arm inserts the button with the tilted peg-in-hole,
+  both arms lift the case on the button and turn it thread up, the left arm picks a nut
+  (pushed into place from both sides) and both screw it on with the recovery of Fig. 3.14 and
+  the side-force end condition, the right arm turns it back into the intermediate storage;
+  the left arm puts the gray box into its pocket and snaps the switch in, and the right arm
+  puts the yellow case from the storage on top of the gray box. No tool change: one gripper
+  per arm.</description>
   <station file="station.xml"/>
   <program>
     <!-- tasks: the rows of the report's task table, as thesis Table 3.1 -->
@@ -126,10 +128,69 @@
         </task>
       </sequence>
     </parallel>
+    <!-- the bottom box with the switch (thesis 3.3's snapfit subassembly) on the same sensor -->
+    <task name="Pick gray box">
+      <movej arm="yumi/left" target="box_above" tool="gripper_left" speed="0.5"/>
+      <movel arm="yumi/left" target="box_grasp" tool="gripper_left" speed="0.1"/>
+      <grip arm="yumi/left" part="gray_box"/>
+      <movel arm="yumi/left" target="box_above" tool="gripper_left" speed="0.15"/>
+    </task>
+    <task name="Put gray box in fixture">
+      <movel arm="yumi/left" target="box_start_above" tool="gripper_left" speed="0.3"/>
+      <movel arm="yumi/left" target="box_start" tool="gripper_left" speed="0.1"/>
+      <skill arm="yumi/left" file="skills/box_in_fixture.xml" sensor="table_ft">
+        <bind frame="f1" to="pocket_corner"/>
+        <bind tool="tool1" to="gripper_left"/>
+      </skill>
+      <release arm="yumi/left"/>
+      <movel arm="yumi/left" target="box_retract" tool="gripper_left" speed="0.1"/>
+    </task>
+    <task name="Pick switch">
+      <movej arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.5"/>
+      <movel arm="yumi/left" target="switch_grasp" tool="gripper_left" speed="0.1"/>
+      <grip arm="yumi/left" part="switch"/>
+      <movel arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.15"/>
+    </task>
+    <task name="Do snapfit">
+      <movel arm="yumi/left" target="switch_approach_above" tool="gripper_left" speed="0.3"/>
+      <movel arm="yumi/left" target="switch_approach" tool="gripper_left" speed="0.1"/>
+      <skill arm="yumi/left" file="skills/snapfit.xml" sensor="table_ft">
+        <bind frame="f1" to="slot_f1"/>
+        <bind tool="tip" to="switch_tip"/>
+      </skill>
+      <release arm="yumi/left"/>
+      <movel arm="yumi/left" target="switch_retract" tool="gripper_left" speed="0.1"/>
+    </task>
+    <!-- the two subassemblies together: the left arm gets out of the way while the right one
+         takes the yellow case from the storage and puts it on the gray box in its pocket -->
+    <parallel>
+      <sequence arm="yumi/left">
+        <movel arm="yumi/left" target="retract_left_high" tool="gripper_left" speed="0.3"/>
+      </sequence>
+      <sequence arm="yumi/right">
+        <task name="Pick from intermediate storage">
+          <movel arm="yumi/right" target="storage_back" tool="gripper_right" speed="0.2"/>
+          <movel arm="yumi/right" target="storage_place" tool="gripper_right" speed="0.05"/>
+          <grip arm="yumi/right" part="red_button"/>
+          <movel arm="yumi/right" target="storage_above" tool="gripper_right" speed="0.1"/>
+        </task>
+      </sequence>
+    </parallel>
+    <task name="Put yellow case on top of gray box">
+      <movel arm="yumi/right" target="final_above" tool="gripper_right" speed="0.3"/>
+      <movel arm="yumi/right" target="final_place" tool="gripper_right" speed="0.05"/>
+      <release arm="yumi/right"/>
+      <wait duration="0.2"/>
+      <movel arm="yumi/right" target="final_back" tool="gripper_right" speed="0.05"/>
+      <movel arm="yumi/right" target="final_back_high" tool="gripper_right" speed="0.2"/>
+    </task>
   </program>
   <success>
     <pose part_frame="button_bottom" target_frame="case_hole_bottom" tolerance="0.0007"/>
     <pose part_frame="nut_bottom" target_frame="nut_seat" tolerance="0.0005"/>
-    <pose part_frame="case_centre" target_frame="storage_spot" tolerance="0.01"/>
+    <pose part_frame="switch_centre" target_frame="slot_seat" tolerance="0.001"/>
+    <!-- the case where it stands on all four of the box's pads: the box has 3 mm of play in
+         its pocket after the snapfit and the case is put down by position -->
+    <pose part_frame="case_centre" target_frame="case_on_box" tolerance="0.006"/>
   </success>
 </project>

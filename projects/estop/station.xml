@@ -1,12 +1,14 @@
 <?xml version="1.0"?>
-<!-- The emergency stop button of thesis 3.3 on YuMi: the red-button subassembly from the trays
-     to the intermediate storage. The left arm puts the yellow case in its pocket on the table
-     F/T sensor and aligns it against the pocket's wall; the right arm inserts the red button
-     (tilted peg-in-hole); the left arm picks a nut from its slider (pushed into place from
-     both sides); the right arm takes the button by its head from the side, lifts the case
-     hanging on the button's flange and turns it thread up; the two arms screw the nut on
-     (forces estimated from the motor torques, thesis 8.3); the right arm turns it back and
-     puts it into the intermediate storage. World = YuMi's base frame, table top z = 0.
+<!-- The emergency stop button of thesis 3.3 on YuMi, the whole sequence in one cell. The left
+     arm puts the yellow case in its pocket on the table F/T sensor and aligns it into the
+     pocket's corner; the right arm inserts the red button (tilted peg-in-hole); both arms lift
+     the case with the button and turn it thread up; the left arm picks a nut from its slider
+     (pushed into place from both sides) and the two arms screw it on (forces estimated from
+     the motor torques, thesis 8.3); the right arm turns it back and puts it into the
+     intermediate storage. Then the left arm puts the gray bottom box into its pocket on the
+     same sensor and snaps the switch into it, and the right arm puts the yellow case from the
+     storage on top of the gray box. One gripper per arm does everything (the thesis changed
+     the left one's tool twice). World = YuMi's base frame, table top z = 0.
      Units: metres, kilograms, degrees. -->
 <station version="1">
   <material name="table" stiffness="0" damping="0" friction="0.5"/>
@@ -38,6 +40,29 @@
     <box size="0.043 0.005 0.008" xyz="0 0.0595 0.009" rgba="0.5 0.52 0.56 1"/>
   </fixture>
 
+  <!-- on the same sensor, 90 mm nearer the robot: the gray box's pocket (as in
+       snapfit-graph-yumi, 2 mm narrower for a 2 mm narrower box): floor 6 mm, walls 8 mm above
+       it, inside 45 x 73 mm -->
+  <fixture name="box_pocket" mount="table_ft" material="fixture_mount" xyz="-0.09 0 0" rpy_deg="0 0 0">
+    <box size="0.071 0.097 0.006" xyz="0 0 0.003" rgba="0.7 0.72 0.75 1"/>
+    <box size="0.008 0.097 0.008" xyz="0.0265 0 0.01" rgba="0.55 0.58 0.62 1"/>
+    <box size="0.008 0.097 0.008" xyz="-0.0265 0 0.01" rgba="0.55 0.58 0.62 1"/>
+    <box size="0.045 0.008 0.008" xyz="0 0.0405 0.01" rgba="0.55 0.58 0.62 1"/>
+    <box size="0.045 0.008 0.008" xyz="0 -0.0405 0.01" rgba="0.55 0.58 0.62 1"/>
+  </fixture>
+  <!-- trays: the gray box's (50 x 74 mm inside) and the switch's -->
+  <fixture name="box_tray" mount="world" material="abs" xyz="0.45 0.25 0" rpy_deg="0 0 0">
+    <box size="0.06 0.005 0.006" xyz="0 0.0395 0.003" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.06 0.005 0.006" xyz="0 -0.0395 0.003" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.005 0.074 0.006" xyz="0.0275 0 0.003" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.005 0.074 0.006" xyz="-0.0275 0 0.003" rgba="0.2 0.35 0.6 1"/>
+  </fixture>
+  <fixture name="switch_tray" mount="world" material="abs" xyz="0.45 0.14 0" rpy_deg="0 0 0">
+    <box size="0.034 0.006 0.01" xyz="0 0.02 0.005" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.034 0.006 0.01" xyz="0 -0.02 0.005" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.006 0.046 0.01" xyz="0.01 0 0.005" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.006 0.046 0.01" xyz="-0.01 0 0.005" rgba="0.2 0.35 0.6 1"/>
+  </fixture>
   <fixture name="case_tray" mount="world" material="abs" xyz="0.34 0.25 0" rpy_deg="0 0 0">
     <box size="0.03 0.005 0.005" xyz="0 0.058 0.0025" rgba="0.2 0.35 0.6 1"/>
     <box size="0.03 0.005 0.005" xyz="0 -0.058 0.0025" rgba="0.2 0.35 0.6 1"/>
@@ -92,6 +117,39 @@
     <box size="0.0196 0.0196 0.026" xyz="0 0 0.016" rgba="0.85 0.1 0.1 1"/>
     <cylinder radius="0.004" length="0.0123" xyz="0 0 -0.02065" rgba="0.7 0.7 0.72 1" collide="false"/>
     <uncertainty xyz="0.0002 0.001 0" rpy_deg="0 0 1"/>
+  </part>
+  <!-- the gray bottom box (snapfit-graph-yumi's, 42 mm wide: the fingers open to 50 mm and
+       must reach round it in its pocket), frame at its bottom centre: a slot 10.8 mm
+       wide, 31 mm long, 16 mm deep, a 4 mm guide rail ending 3 mm before it, two spring
+       lips (latches travelling with the box) -->
+  <part name="gray_box" mass="0.08" material="abs" xyz="0.45 0.25 0.0001" rpy_deg="0 0 0">
+    <box size="0.042 0.07 0.014" xyz="0 0 0.007" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.042 0.0195 0.016" xyz="0 -0.02525 0.022" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.0156 0.0505 0.016" xyz="-0.0132 0.00975 0.022" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.0156 0.0505 0.016" xyz="0.0132 0.00975 0.022" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.0108 0.0195 0.016" xyz="0 0.02525 0.022" rgba="0.78 0.78 0.8 1"/>
+    <box size="0.0096 0.0165 0.004" xyz="-0.0102 -0.02675 0.032" rgba="0.6 0.62 0.66 1"/>
+    <!-- four 4 mm pads on the top, level with the seated switch, 12 mm from the middle: the
+         yellow case (40 mm wide) stands on them in the end, placed a few millimetres off -->
+    <box size="0.006 0.006 0.004" xyz="0.012 0.032 0.032" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.006 0.006 0.004" xyz="-0.012 0.032 0.032" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.006 0.006 0.004" xyz="0.012 -0.032 0.032" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.006 0.006 0.004" xyz="-0.012 -0.032 0.032" rgba="0.6 0.62 0.66 1"/>
+    <latch name="lip_px" xyz="0.0062 -0.008 0.0205" rpy_deg="0 0 0" axis="-1 0 0"
+           stiffness="5000" damping="2" preload="2" travel="0.002" mass="0.001">
+      <capsule radius="0.0015" length="0.008" rpy_deg="90 0 0" rgba="0.95 0.85 0.3 1"/>
+    </latch>
+    <latch name="lip_mx" xyz="-0.0062 -0.008 0.0205" rpy_deg="0 0 0" axis="1 0 0"
+           stiffness="5000" damping="2" preload="2" travel="0.002" mass="0.001">
+      <capsule radius="0.0015" length="0.008" rpy_deg="90 0 0" rgba="0.95 0.85 0.3 1"/>
+    </latch>
+    <uncertainty xyz="0.001 0.001 0" rpy_deg="0 0 1"/>
+  </part>
+  <part name="switch" mass="0.02" material="abs" xyz="0.45 0.14 0.0101" rpy_deg="0 0 0">
+    <box size="0.01 0.03 0.0045" xyz="0 0 -0.00775" rgba="0.25 0.25 0.27 1"/>
+    <box size="0.0086 0.03 0.004" xyz="0 0 -0.0035" rgba="0.2 0.2 0.22 1"/>
+    <box size="0.01 0.03 0.0115" xyz="0 0 0.00425" rgba="0.25 0.25 0.27 1"/>
+    <uncertainty xyz="0.001 0.001 0" rpy_deg="0 0 1"/>
   </part>
   <!-- a square steel nut, 12 x 12 x 8 mm, 50 g (as in screw-nut-yumi: the weight keeps the
        thread's flank springs inside the explicit limit of a free nut); the fingertip pads hold
@@ -182,9 +240,39 @@
   <frame name="storage_back" attached_to="storage_place" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
   <frame name="retract_right" attached_to="world" xyz="0.3 -0.2 0.15" rpy_deg="180 0 0"/>
 
+  <!-- the gray box into its pocket (the box_in_fixture skill: its +x/-y bottom corner into
+       the pocket's +x/-y inner corner), then the switch into its slot (the snapfit skill), as
+       snapfit-graph-yumi plans them -->
+  <frame name="box_grasp" attached_to="gray_box" xyz="0 -0.02 0.0475" rpy_deg="180 0 0"/>
+  <frame name="box_above" attached_to="box_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="box_corner" attached_to="gray_box" xyz="0.021 -0.035 0" rpy_deg="0 0 0"/>
+  <frame name="pocket_corner" attached_to="box_pocket" xyz="0.0225 -0.0365 0.006" rpy_deg="0 0 0"/>
+  <frame name="box_start" attached_to="pocket_corner" xyz="-0.0225 0.0165 0.0555" rpy_deg="180 0 0"/>
+  <frame name="box_start_above" attached_to="box_start" xyz="0 0 -0.04" rpy_deg="0 0 0"/>
+  <frame name="box_retract" attached_to="box_start" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
+  <frame name="slot_f1" attached_to="pocket_corner" xyz="-0.021 0.0195 0.03" rpy_deg="0 0 0"/>
+  <frame name="slot_seat" attached_to="gray_box" xyz="0 0.0005 0.024" rpy_deg="0 0 0"/>
+  <frame name="switch_grasp" attached_to="switch" xyz="0 0 0.0275" rpy_deg="180 0 0"/>
+  <frame name="switch_above" attached_to="switch_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="switch_approach" attached_to="pocket_corner" xyz="-0.0195 0.00971682679701 0.0751045041624" rpy_deg="165 0 0"/>
+  <frame name="switch_approach_above" attached_to="switch_approach" xyz="0 0 -0.04" rpy_deg="0 0 0"/>
+  <frame name="switch_retract" attached_to="pocket_corner" xyz="-0.021 0.0355 0.114" rpy_deg="180 0 0"/>
+  <frame name="switch_centre" attached_to="switch" xyz="0 0 0" rpy_deg="0 0 0"/>
+  <!-- the final placement: the yellow case on top of the gray box with the switch, in the
+       box's pocket, its bottom on the box's corner pads (4 mm above its top), 10 mm to -y of
+       the box's centre so the nut under the case is clear of the box's end -->
+  <frame name="box_centre" attached_to="gray_box" xyz="0 0 0" rpy_deg="0 0 0"/>
+  <frame name="case_on_box" attached_to="gray_box" xyz="0 -0.010 0.0445" rpy_deg="0 0 0"/>
+  <frame name="final_case" attached_to="pocket_corner" xyz="-0.021 0.025 0.0385" rpy_deg="0 0 0"/>
+  <frame name="final_place" attached_to="final_case" xyz="0 -0.033 0.0295" rpy_deg="-90 0 0"/>
+  <frame name="final_above" attached_to="final_place" xyz="0 -0.05 0" rpy_deg="0 0 0"/>
+  <frame name="final_back" attached_to="final_place" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
+  <frame name="final_back_high" attached_to="final_back" xyz="0 -0.08 0" rpy_deg="0 0 0"/>
   <tool name="gripper_left" robot="yumi" arm="left" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
   <!-- the nut held by the finger tips: its centre 21.5 mm beyond the TCP -->
   <tool name="nut_tool" robot="yumi" arm="left" xyz="0 0 0.1347" rpy_deg="0 0 0"/>
+  <!-- the switch's leading end, bottom edge, held as picked -->
+  <tool name="switch_tip" robot="yumi" arm="left" xyz="0 -0.015 0.1507" rpy_deg="180 0 0"/>
   <tool name="gripper_right" robot="yumi" arm="right" xyz="0 0 0.1132" rpy_deg="0 0 0"/>
   <tool name="button_bottom_tool" robot="yumi" arm="right" xyz="0 0 0.1617" rpy_deg="180 0 0"/>
 </station>

@@ -492,21 +492,24 @@ TEST(ScrewNutTest, AMissedThreadIsRetriedFromAShiftedPosition) {
   EXPECT_GT(t->turns, 3.1);
 }
 
-TEST(EstopTest, TheRedButtonIsInsertedTurnedScrewedAndStoredInOneRun) {
-  // Thesis 3.3's sequence from the trays to the intermediate storage in one cell: case into
-  // its pocket and aligned, the tilted insertion, the two-arm lift and turn (the case lies on
-  // the button's flange only once turned: lifted by the button alone it would stay behind),
-  // nut picking, two-arm screwing with estimated forces, storage. Truth from the simulator.
+TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
+  // Thesis 3.3's sequence in one cell: case into its pocket and aligned, the tilted
+  // insertion, the two-arm lift and turn (the case lies on the button's flange only once
+  // turned: lifted by the button alone it would stay behind), nut picking, two-arm screwing
+  // with estimated forces, storage; the gray box into its pocket on the same sensor, the
+  // snapfit, the yellow case from the storage onto the gray box. Truth from the simulator.
   const Loaded& l = Load("estop");
   RunOptions o;
   o.seed = 1;
   const RunResult r = RunProject(l.project, l.cell, o);
   ASSERT_TRUE(r.success) << r.outcome;
-  ASSERT_EQ(r.criteria.size(), 3u);
+  ASSERT_EQ(r.criteria.size(), 4u);
   for (const CriterionResult& c : r.criteria) EXPECT_TRUE(c.ok) << c.part_frame;
   std::map<std::string, std::string> arm_of;
   for (const StepRecord& s : r.steps)
     if (s.kind == "skill") arm_of[s.skill] = s.arm;
+  EXPECT_EQ(arm_of["box_in_fixture"], "yumi/left");
+  EXPECT_EQ(arm_of["snapfit"], "yumi/left");
   EXPECT_EQ(arm_of["align"], "yumi/left");
   EXPECT_EQ(arm_of["peg_in_hole"], "yumi/right");
   EXPECT_EQ(arm_of["lift_turn"], "yumi/right+yumi/left");
@@ -520,7 +523,7 @@ TEST(EstopTest, TheRedButtonIsInsertedTurnedScrewedAndStoredInOneRun) {
   EXPECT_GT(t->turns, 2.8);
   EXPECT_LT(t->turns, 3.8);
   EXPECT_GE(StepCount(r, "screw"), 6);
-  // turned and turned back: the case ends upright on the storage plate
+  // turned and turned back: the case ends upright, on the gray box
   const Isometry3* X_WC = nullptr;
   for (const auto& [name, X] : r.final_part_poses)
     if (name == "yellow_case") X_WC = &X;
@@ -530,13 +533,15 @@ TEST(EstopTest, TheRedButtonIsInsertedTurnedScrewedAndStoredInOneRun) {
   // on both
   std::map<std::string, std::vector<std::string>> task_arms;
   for (const StepRecord& s : r.steps)
-    if (!s.task.empty()) task_arms[s.task].push_back(s.arm);
-  ASSERT_EQ(task_arms.size(), 8u);
+    if (!s.task.empty() && !s.arm.empty()) task_arms[s.task].push_back(s.arm);  // a wait has none
+  ASSERT_EQ(task_arms.size(), 14u);
   for (const std::string& a : task_arms["Pick red button"]) EXPECT_EQ(a, "yumi/right");
   for (const std::string& a : task_arms["Pick nut"]) EXPECT_EQ(a, "yumi/left");
   EXPECT_EQ(task_arms["Put nut on thread, screw nut"].back(), "yumi/left+yumi/right");
-  EXPECT_GT(r.cycle_time_s, 50.0);
-  EXPECT_LT(r.cycle_time_s, 110.0);
+  for (const std::string& a : task_arms["Do snapfit"]) EXPECT_EQ(a, "yumi/left");
+  for (const std::string& a : task_arms["Put yellow case on top of gray box"]) EXPECT_EQ(a, "yumi/right");
+  EXPECT_GT(r.cycle_time_s, 70.0);
+  EXPECT_LT(r.cycle_time_s, 140.0);
 }
 
 TEST(CheckOrientationTest, TheSlideTellsWhichWayRoundTheCaseLies) {
