@@ -523,6 +523,9 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   EXPECT_GT(t->turns, 2.8);
   EXPECT_LT(t->turns, 3.8);
   EXPECT_GE(StepCount(r, "screw"), 6);
+  // screwed tight: clamping the case against the flange, the grip lost on the tight nut
+  EXPECT_GT(t->clamp_force, 10.0);
+  EXPECT_GE(t->grip_slips, 1);
   // turned and turned back: the case ends upright, on the gray box
   const Isometry3* X_WC = nullptr;
   for (const auto& [name, X] : r.final_part_poses)

@@ -104,7 +104,13 @@
        nut down, so the fingers meet it where they left it -->
   <state id="release" timeout="2">
     <gripper arm="arm" action="open"/>
-    <transition to="turn-back"><gripped arm="arm" holding="false"/></transition>
+    <transition to="opening"><gripped arm="arm" holding="false"/></transition>
+  </state>
+  <!-- the grasp is let go of at once, the fingers take a moment to clear the nut: turned back
+       earlier they would drag it round with them, unscrewing part of the half turn -->
+  <state id="opening" timeout="1">
+    <position chain="a" dir="rz" value="180" unit="deg" v_max="0.3" a_max="8"/>
+    <transition to="turn-back"><time ge="0.25" unit="s"/></transition>
   </state>
   <state id="turn-back" timeout="4">
     <position chain="a" dir="rz" value="0" unit="deg" v_max="3" a_max="8"/>
