@@ -46,11 +46,14 @@ class Run {
     s.task = task_ != nullptr ? task_->task : "";
     s.task_id = task_ != nullptr ? task_->task_id : -1;
     result_.steps.push_back(s);
+    open_step_ = static_cast<int>(result_.steps.size()) - 1;
   }
+  // Ends the step BeginStep began (other arms' steps may have been recorded since).
   void EndStep(const std::string& why, double signal = kNaN) {
-    result_.steps.back().t_end = data_.time();
-    result_.steps.back().fired_by = why;
-    result_.steps.back().signal = signal;
+    StepRecord& s = result_.steps[open_step_];
+    s.t_end = data_.time();
+    s.fired_by = why;
+    s.signal = signal;
   }
   bool Native(const Instruction& in);
   bool Skill(const Instruction& in);
@@ -150,6 +153,10 @@ class Run {
   const MultiChainItasc* active_multi_ = nullptr;  // two-arm skills: chain 0 is logged
   int log_step_ = -1;  // in a parallel block: the logged arm's current step
   const Instruction* task_ = nullptr;  // the instruction whose steps BeginStep records
+  int open_step_ = -1;                  // the step BeginStep began (EndStep ends it)
+  // In a <parallel> with a skill running: advances the other sequences after each tick;
+  // false when one of their instructions failed.
+  std::function<bool()> background_;
 };
 
 void Run::UpdateEstimators() {
@@ -192,7 +199,7 @@ bool Run::TickAndLog() {
   UpdateEstimators();
   RunSample s;
   s.t = data_.time();
-  s.step = log_step_ >= 0 ? log_step_ : static_cast<int>(result_.steps.size()) - 1;
+  s.step = log_step_ >= 0 ? log_step_ : open_step_;
   const ArmMeasurement& m = data_.ReadArm(log_arm_);
   s.q = m.q;
   s.qd = m.qd;
@@ -252,6 +259,8 @@ bool Run::TickAndLog() {
   result_.peak_true_contact_force = std::max(result_.peak_true_contact_force, s.true_contact_force);
   result_.samples.push_back(std::move(s));
   if (o_.observer) o_.observer(&data_);
+  // a skill inside a <parallel>: the other arms' native instructions go on after each tick
+  if (background_ && !background_()) return false;
   if (progress_ && result_.samples.size() % 250 == 0 && !progress_(data_.time())) {
     Fail("cancelled");
     return false;
@@ -352,8 +361,8 @@ bool Run::Skill(const Instruction& in) {
     }
     active_ctrl_ = &ctrl;
     BeginStep(st.name, "skill", sm.name, in.arm);
-    result_.steps.back().threshold = st.threshold;
-    result_.steps.back().search_output = st.search_output;
+    result_.steps[open_step_].threshold = st.threshold;
+    result_.steps[open_step_].search_output = st.search_output;
     monitor.Enter(data_.time(), ctrl.y().data());
     EnterGrippers(st, &a, 1);
     if (st.tare) Tare(sensor);
@@ -593,8 +602,8 @@ bool Run::TwoArmSkill(const Instruction& in) {
       }
     first_state = false;
     BeginStep(st.name, "skill", sm.name, in.arm + "+" + in.arm2);
-    result_.steps.back().threshold = st.threshold;
-    result_.steps.back().search_output = st.search_output;
+    result_.steps[open_step_].threshold = st.threshold;
+    result_.steps[open_step_].search_output = st.search_output;
     monitor.Enter(data_.time(), mc.y().data(), n_out);
     EnterGrippers(st, arms, 2);
     if (st.tare)
@@ -706,68 +715,111 @@ Run::Poll Run::PollNative(const Instruction& in, double t_start) {
 }
 
 // Arms working at the same time (thesis 3.3): each sequence advances on its own; one tick of
-// the cell serves all of them. Each instruction is a step of its arm in the log.
+// the cell serves all of them. Each instruction is a step of its arm in the log. A one-arm
+// skill in a sequence runs while the other sequences' native instructions go on (they are
+// advanced after every tick of the skill); one skill at a time: a sequence that reaches a
+// skill while another runs waits for it.
 bool Run::Parallel(const Instruction& par) {
   struct Branch {
     const std::vector<Instruction>* seq;
     size_t next = 0;
-    int step = -1;         // index into result_.steps of the running instruction
+    int step = -1;         // index into result_.steps of the running native instruction
     double t_start = 0.0;
     bool done = false;
   };
   std::vector<Branch> branches;
   for (const std::vector<Instruction>& seq : par.branches) branches.push_back({&seq});
   const std::string logged = cell_->arm(log_arm_).name;
+  const Branch* in_skill = nullptr;  // the branch whose skill is running
+  // Starts the next native instruction of every idle branch; returns a branch whose next
+  // instruction is a skill (nullptr when none), and whether every branch is done.
+  auto start = [&](bool* all_done) -> Branch* {
+    Branch* skill = nullptr;
+    *all_done = true;
+    for (Branch& b : branches) {
+      if (&b == in_skill) {
+        *all_done = false;
+        continue;
+      }
+      if (b.done || b.step >= 0) {
+        *all_done &= b.done;
+        continue;
+      }
+      if (b.next == b.seq->size()) {
+        b.done = true;
+        continue;
+      }
+      *all_done = false;
+      const Instruction& in = (*b.seq)[b.next];
+      if (in.kind == Instruction::Kind::kSkill) {
+        if (skill == nullptr) skill = &b;
+        continue;
+      }
+      StepRecord r;
+      r.name = in.label;
+      r.kind = "native";
+      r.arm = in.arm;
+      r.t_start = data_.time();
+      r.task = in.task;
+      r.task_id = in.task_id;
+      result_.steps.push_back(r);
+      b.step = static_cast<int>(result_.steps.size()) - 1;
+      b.t_start = data_.time();
+      StartNative(in, "project/program/parallel/sequence/");
+    }
+    log_step_ = -1;
+    for (const Branch& b : branches)
+      if (b.step >= 0 && (*b.seq)[b.next].arm == logged) log_step_ = b.step;
+    return skill;
+  };
+  // Polls the running native instructions after a tick; false when one failed.
+  auto poll = [&]() {
+    bool fine = true;
+    for (Branch& b : branches) {
+      if (b.step < 0) continue;
+      const Poll p = PollNative((*b.seq)[b.next], b.t_start);
+      if (p == Poll::kRunning) continue;
+      result_.steps[b.step].t_end = data_.time();
+      result_.steps[b.step].fired_by = p == Poll::kDone ? "done" : "gripper closed on nothing";
+      b.step = -1;
+      ++b.next;
+      if (p == Poll::kFailed) fine = false;
+    }
+    return fine;
+  };
   bool ok = true;
   try {
     while (ok) {
-      bool all_done = true;
-      for (Branch& b : branches) {
-        if (b.done || b.step >= 0) {
-          all_done &= b.done;
-          continue;
-        }
-        if (b.next == b.seq->size()) {
-          b.done = true;
-          continue;
-        }
-        all_done = false;
-        const Instruction& in = (*b.seq)[b.next];
-        StepRecord r;
-        r.name = in.label;
-        r.kind = "native";
-        r.arm = in.arm;
-        r.t_start = data_.time();
-        r.task = in.task;
-        r.task_id = in.task_id;
-        result_.steps.push_back(r);
-        b.step = static_cast<int>(result_.steps.size()) - 1;
-        b.t_start = data_.time();
-        StartNative(in, "project/program/parallel/sequence/");
-      }
+      bool all_done = false;
+      Branch* skill = start(&all_done);
       if (all_done) break;
-      log_step_ = -1;
-      for (const Branch& b : branches)
-        if (b.step >= 0 && (*b.seq)[b.next].arm == logged) log_step_ = b.step;
+      if (skill != nullptr) {
+        // the skill ticks the cell; after each tick the other branches go on
+        in_skill = skill;
+        background_ = [&]() {
+          if (!poll()) return false;
+          bool unused = false;
+          start(&unused);
+          return true;
+        };
+        const Instruction& in = (*skill->seq)[skill->next];
+        ok = Skill(in);
+        background_ = nullptr;
+        in_skill = nullptr;
+        ++skill->next;
+        continue;
+      }
       if (!TickAndLog()) {
         ok = false;
         break;
       }
-      for (Branch& b : branches) {
-        if (b.step < 0) continue;
-        const Poll p = PollNative((*b.seq)[b.next], b.t_start);
-        if (p == Poll::kRunning) continue;
-        result_.steps[b.step].t_end = data_.time();
-        result_.steps[b.step].fired_by = p == Poll::kDone ? "done" : "gripper closed on nothing";
-        b.step = -1;
-        ++b.next;
-        if (p == Poll::kFailed) ok = false;
-      }
+      if (!poll()) ok = false;
     }
   } catch (const InputError& e) {
     Fail(std::string("program line ") + std::to_string(par.line) + ": " + e.what());
     ok = false;
   }
+  background_ = nullptr;
   // steps cut short by a failure elsewhere
   for (Branch& b : branches)
     if (b.step >= 0 && result_.steps[b.step].fired_by.empty()) {
@@ -861,10 +913,11 @@ RunResult Run::Execute() {
     Fail(std::string("simulation error: ") + e.what());
   }
   result_.cycle_time_s = data_.time();
-  if (!result_.steps.empty() && result_.steps.back().t_end == 0.0 && result_.steps.back().fired_by.empty()) {
-    result_.steps.back().t_end = data_.time();
-    result_.steps.back().fired_by = "aborted";
-  }
+  for (StepRecord& s : result_.steps)
+    if (s.t_end == 0.0 && s.fired_by.empty()) {
+      s.t_end = data_.time();
+      s.fired_by = "aborted";
+    }
   for (const PartSpec& part : p_.station.spec.parts)
     result_.final_part_poses.emplace_back(part.name, data_.TruePartPose(part.name));
   for (int i = 0; i < cell_->num_threads(); ++i)

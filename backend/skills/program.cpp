@@ -257,7 +257,7 @@ Project LoadProject(const std::string& path_in) {
     std::vector<std::string> arms;
     for (const Element& q : e.Children("sequence")) {
       q.AllowAttributes({"arm"});
-      q.AllowChildren({"movej", "movel", "grip", "release", "wait", "task"});
+      q.AllowChildren({"movej", "movel", "grip", "release", "wait", "skill", "task"});
       const std::string arm = q.String("arm");
       CheckArm(S, q, arm);
       for (const std::string& other : arms)
@@ -270,13 +270,16 @@ Project LoadProject(const std::string& path_in) {
           std::string name;
           int sub = -1;
           open_task(c, &name, &sub);
-          c.AllowChildren({"movej", "movel", "grip", "release", "wait"});
+          c.AllowChildren({"movej", "movel", "grip", "release", "wait", "skill"});
           for (const Element& cc : c.Children()) native(cc, name, sub);
           return;
         }
         Instruction in = parse(c);
         if (in.kind == Instruction::Kind::kWait) in.arm = arm;
         if (in.arm != arm) c.Fail("@arm", "is " + in.arm + " in the sequence of " + arm);
+        // a one-arm skill runs in its arm's sequence; a two-arm skill drives both arms
+        if (in.kind == Instruction::Kind::kSkill && in.skill->two_arm())
+          c.Fail("@arm2", "a two-arm skill cannot run in one arm's sequence");
         tag(&in, t, id);
         seq.push_back(std::move(in));
       };

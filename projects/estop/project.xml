@@ -111,9 +111,45 @@
         <bind tool="right" to="gripper_right"/>
       </skill>
     </task>
+    <!-- the arms part: the right one puts the red-button subassembly into the storage and
+         later takes it out again, while the left one builds the bottom box with the switch in
+         the fixture (thesis 3.3: the storage step and the gray box's steps overlap) -->
     <parallel>
       <sequence arm="yumi/left">
         <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.2"/>
+        <!-- the bottom box with the switch (thesis 3.3's snapfit subassembly) on the same sensor -->
+        <task name="Pick gray box">
+          <movej arm="yumi/left" target="box_above" tool="gripper_left" speed="0.5"/>
+          <movel arm="yumi/left" target="box_grasp" tool="gripper_left" speed="0.1"/>
+          <grip arm="yumi/left" part="gray_box"/>
+          <movel arm="yumi/left" target="box_above" tool="gripper_left" speed="0.15"/>
+        </task>
+        <task name="Put gray box in fixture">
+          <movel arm="yumi/left" target="box_start_above" tool="gripper_left" speed="0.3"/>
+          <movel arm="yumi/left" target="box_start" tool="gripper_left" speed="0.1"/>
+          <skill arm="yumi/left" file="skills/box_in_fixture.xml" sensor="table_ft">
+            <bind frame="f1" to="pocket_corner"/>
+            <bind tool="tool1" to="gripper_left"/>
+          </skill>
+          <release arm="yumi/left"/>
+          <movel arm="yumi/left" target="box_retract" tool="gripper_left" speed="0.1"/>
+        </task>
+        <task name="Pick switch">
+          <movej arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.5"/>
+          <movel arm="yumi/left" target="switch_grasp" tool="gripper_left" speed="0.1"/>
+          <grip arm="yumi/left" part="switch"/>
+          <movel arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.15"/>
+        </task>
+        <task name="Do snapfit">
+          <movel arm="yumi/left" target="switch_approach_above" tool="gripper_left" speed="0.3"/>
+          <movel arm="yumi/left" target="switch_approach" tool="gripper_left" speed="0.1"/>
+          <skill arm="yumi/left" file="skills/snapfit.xml" sensor="table_ft">
+            <bind frame="f1" to="slot_f1"/>
+            <bind tool="tip" to="switch_tip"/>
+          </skill>
+          <release arm="yumi/left"/>
+          <movel arm="yumi/left" target="switch_retract" tool="gripper_left" speed="0.1"/>
+        </task>
       </sequence>
       <sequence arm="yumi/right">
         <task name="Put in intermediate storage">
@@ -126,48 +162,6 @@
           <movel arm="yumi/right" target="storage_back" tool="gripper_right" speed="0.1"/>
           <movel arm="yumi/right" target="retract_right" tool="gripper_right" speed="0.3"/>
         </task>
-      </sequence>
-    </parallel>
-    <!-- the bottom box with the switch (thesis 3.3's snapfit subassembly) on the same sensor -->
-    <task name="Pick gray box">
-      <movej arm="yumi/left" target="box_above" tool="gripper_left" speed="0.5"/>
-      <movel arm="yumi/left" target="box_grasp" tool="gripper_left" speed="0.1"/>
-      <grip arm="yumi/left" part="gray_box"/>
-      <movel arm="yumi/left" target="box_above" tool="gripper_left" speed="0.15"/>
-    </task>
-    <task name="Put gray box in fixture">
-      <movel arm="yumi/left" target="box_start_above" tool="gripper_left" speed="0.3"/>
-      <movel arm="yumi/left" target="box_start" tool="gripper_left" speed="0.1"/>
-      <skill arm="yumi/left" file="skills/box_in_fixture.xml" sensor="table_ft">
-        <bind frame="f1" to="pocket_corner"/>
-        <bind tool="tool1" to="gripper_left"/>
-      </skill>
-      <release arm="yumi/left"/>
-      <movel arm="yumi/left" target="box_retract" tool="gripper_left" speed="0.1"/>
-    </task>
-    <task name="Pick switch">
-      <movej arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.5"/>
-      <movel arm="yumi/left" target="switch_grasp" tool="gripper_left" speed="0.1"/>
-      <grip arm="yumi/left" part="switch"/>
-      <movel arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.15"/>
-    </task>
-    <task name="Do snapfit">
-      <movel arm="yumi/left" target="switch_approach_above" tool="gripper_left" speed="0.3"/>
-      <movel arm="yumi/left" target="switch_approach" tool="gripper_left" speed="0.1"/>
-      <skill arm="yumi/left" file="skills/snapfit.xml" sensor="table_ft">
-        <bind frame="f1" to="slot_f1"/>
-        <bind tool="tip" to="switch_tip"/>
-      </skill>
-      <release arm="yumi/left"/>
-      <movel arm="yumi/left" target="switch_retract" tool="gripper_left" speed="0.1"/>
-    </task>
-    <!-- the two subassemblies together: the left arm gets out of the way while the right one
-         takes the yellow case from the storage and puts it on the gray box in its pocket -->
-    <parallel>
-      <sequence arm="yumi/left">
-        <movel arm="yumi/left" target="retract_left_high" tool="gripper_left" speed="0.3"/>
-      </sequence>
-      <sequence arm="yumi/right">
         <task name="Pick from intermediate storage">
           <movel arm="yumi/right" target="storage_back" tool="gripper_right" speed="0.2"/>
           <movel arm="yumi/right" target="storage_place" tool="gripper_right" speed="0.05"/>

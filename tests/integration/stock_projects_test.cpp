@@ -321,9 +321,14 @@ TEST(ParallelProgramTest, BadSequencesNameFileLineAndField) {
                       "<movej arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\"")
                 .find("is yumi/left in the sequence of yumi/right"),
             std::string::npos);
-  const std::string e = LoadError("<grip arm=\"yumi/right\" part=\"long_box\"/>",
-                                  "<skill arm=\"yumi/right\" file=\"x.xml\" sensor=\"table_ft\"/>");
-  EXPECT_NE(e.find("project.xml:19: project/program/parallel/sequence/skill: unknown element"),
+  // a one-arm skill may run in its arm's sequence, a two-arm skill may not
+  const std::string e = LoadError(
+      "<grip arm=\"yumi/left\" part=\"long_box\"/>",
+      "<skill arm=\"yumi/left\" arm2=\"yumi/right\" file=\"skills/lift_and_turn.xml\" sensor=\"table_ft\">"
+      "<bind frame=\"w\" to=\"lift_f1\"/><bind tool=\"left\" to=\"gripper_left\"/>"
+      "<bind tool=\"right\" to=\"gripper_right\"/></skill>");
+  EXPECT_NE(e.find("project.xml:14: project/program/parallel/sequence/skill/@arm2: a two-arm skill "
+                   "cannot run in one arm's sequence"),
             std::string::npos)
       << e;
   // tasks group instructions, but do not nest and need a name
@@ -516,6 +521,19 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   EXPECT_EQ(arm_of["screw_nut"], "yumi/left+yumi/right");
   // the picks overlap in time (one arm each)
   EXPECT_LT(r.steps[1].t_start, r.steps[0].t_end);
+  // a skill of one arm runs while the other arm's native moves go on: the left arm puts the
+  // gray box into its pocket while the right one puts the case into the storage
+  const StepRecord* box_skill = nullptr;
+  const StepRecord* storage_place = nullptr;
+  for (const StepRecord& s : r.steps) {
+    if (s.skill == "box_in_fixture" && box_skill == nullptr) box_skill = &s;
+    if (s.name == "movel storage_place" && storage_place == nullptr) storage_place = &s;
+  }
+  ASSERT_NE(box_skill, nullptr);
+  ASSERT_NE(storage_place, nullptr);
+  EXPECT_EQ(storage_place->arm, "yumi/right");
+  EXPECT_LT(box_skill->t_start, storage_place->t_end);
+  EXPECT_GT(box_skill->t_end, storage_place->t_start);
   // the thread: caught, screwed about 3 turns (3.2 to the seat) by half turns
   const ThreadTruth* t = FinalThread(r, "button_thread");
   ASSERT_NE(t, nullptr);
@@ -544,7 +562,7 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   for (const std::string& a : task_arms["Do snapfit"]) EXPECT_EQ(a, "yumi/left");
   for (const std::string& a : task_arms["Put yellow case on top of gray box"]) EXPECT_EQ(a, "yumi/right");
   EXPECT_GT(r.cycle_time_s, 70.0);
-  EXPECT_LT(r.cycle_time_s, 140.0);
+  EXPECT_LT(r.cycle_time_s, 130.0);
 }
 
 TEST(CheckOrientationTest, TheSlideTellsWhichWayRoundTheCaseLies) {
