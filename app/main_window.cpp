@@ -29,6 +29,7 @@
 #include "app/assembly_graph_view.h"
 #include "app/library_browser.h"
 #include "app/property_panel.h"
+#include "app/run_panel.h"
 #include "app/sequence_panel.h"
 #include "app/skill_composer_widget.h"
 #include "app/viewport.h"
@@ -235,6 +236,17 @@ void MainWindow::BuildDocks() {
   composer_dock->setWidget(composer_scroll);
   addDockWidget(Qt::BottomDockWidgetArea, composer_dock);
   tabifyDockWidget(sequence_dock, composer_dock);
+  // the Run dock: the simulation of the saved project, live plots, the viewport animated
+  run_panel_ = new RunPanel(&doc_, viewport_, interactive_, this);
+  run_panel_->setObjectName("run_panel");
+  auto* run_dock = new QDockWidget("Run", this);
+  run_dock->setObjectName("dock_run");
+  run_dock->setWidget(run_panel_);
+  addDockWidget(Qt::BottomDockWidgetArea, run_dock);
+  tabifyDockWidget(sequence_dock, run_dock);
+  connect(run_panel_, &RunPanel::message, this, &MainWindow::OnPanelMessage);
+  // F5 raises the dock: the run is watched there
+  connect(run_panel_->run_action(), &QAction::triggered, run_dock, &QDockWidget::raise);
   sequence_dock->raise();
   library_ = new LibraryBrowser(this);
   library_->setObjectName("library_browser");
@@ -369,6 +381,13 @@ void MainWindow::BuildActions() {
   assembly->addAction(sequence_->generate_action());
   assembly->addAction(sequence_->up_action());
   assembly->addAction(sequence_->down_action());
+
+  QMenu* run = menuBar()->addMenu("&Run");
+  for (QAction* a : {run_panel_->run_action(), run_panel_->pause_action(), run_panel_->step_action(),
+                     run_panel_->stop_action()})
+    run->addAction(a);
+  run->addSeparator();
+  run->addAction(run_panel_->report_action());
 
   QMenu* view = menuBar()->addMenu("&View");
   QToolBar* tb = addToolBar("Main");

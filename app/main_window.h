@@ -1,7 +1,9 @@
 #pragma once
 // forcecell-studio's main window (RobotStudio's layout): the 3D viewport in the middle, the
 // station tree docked left, the property form and the skill library right, the assembly
-// graph, the operation sequence, the skill composer and the messages at the bottom; menus File (New, Open, Save, Save As, Quit), Edit
+// graph, the operation sequence, the skill composer, the Run dock and the messages at the
+// bottom; menus File (New, Open, Save, Save As, Quit), Run (Run F5, Pause F6, Step state F10,
+// Stop Shift+F5, Open report), Edit
 // (Undo, Redo, Add frame, Remove selected), Station (Add robot, sensor, fixture, part, tool,
 // material: dialogs in mm and degrees), Assembly (Add operation, Generate sequence), View
 // (front, top, iso, side: keys 1-4); the status bar shows the units and the world point
@@ -24,6 +26,7 @@ namespace fc::studio {
 class AssemblyGraphPanel;
 class LibraryBrowser;
 class PropertyPanel;
+class RunPanel;
 class SkillComposerWidget;
 class SequencePanel;
 class Viewport;
@@ -55,6 +58,7 @@ class MainWindow : public QMainWindow {
   SequencePanel* sequence() { return sequence_; }
   SkillComposerWidget* composer() { return composer_; }
   LibraryBrowser* library() { return library_; }
+  RunPanel* run_panel() { return run_panel_; }
   // The menu and toolbar actions by object name ("add_robot", "add_sensor", "add_fixture",
   // "add_part", "add_tool", "add_material", "remove_selected", "add_operation",
   // "generate_sequence", ...); nullptr when there is none.
@@ -93,6 +97,7 @@ class MainWindow : public QMainWindow {
   SequencePanel* sequence_;
   SkillComposerWidget* composer_;
   LibraryBrowser* library_;
+  RunPanel* run_panel_;
   QPlainTextEdit* log_;
   QLabel* message_;
   QLabel* cursor_;

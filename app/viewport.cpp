@@ -7,6 +7,7 @@
 #include <QPainter>
 #include <QWheelEvent>
 
+#include "app/run_controller.h"
 #include "app/studio_document.h"
 #include "backend/render/cell_scene.h"
 
@@ -68,6 +69,8 @@ void Viewport::Invalidate() {
 }
 
 void Viewport::RebuildScene() {
+  run_data_.reset();
+  run_model_.reset();
   data_.reset();
   cell_.reset();
   scene_error_.clear();
@@ -85,6 +88,37 @@ void Viewport::RebuildScene() {
     emit log(QString("viewport: cannot build the scene: ") + e.what(), true);
   }
   if (!camera_set_ && data_) SetView(view_);
+  Invalidate();
+}
+
+bool Viewport::ShowRunPose(const RunPose& pose) {
+  if (!data_) return false;
+  const mjModel* m = data_->mj_model();
+  if (pose.nq != m->nq || pose.nmocap != m->nmocap || pose.nbody != m->nbody ||
+      static_cast<int>(pose.qpos.size()) != m->nq || static_cast<int>(pose.body_pos.size()) != 3 * m->nbody ||
+      static_cast<int>(pose.body_quat.size()) != 4 * m->nbody)
+    return false;
+  if (!run_model_) {
+    run_model_.reset(mj_copyModel(nullptr, m));
+    run_data_.reset(mj_makeData(run_model_.get()));
+  }
+  mjModel* rm = run_model_.get();
+  mjData* rd = run_data_.get();
+  std::copy(pose.body_pos.begin(), pose.body_pos.end(), rm->body_pos);
+  std::copy(pose.body_quat.begin(), pose.body_quat.end(), rm->body_quat);
+  std::copy(pose.qpos.begin(), pose.qpos.end(), rd->qpos);
+  std::copy(pose.mocap_pos.begin(), pose.mocap_pos.end(), rd->mocap_pos);
+  std::copy(pose.mocap_quat.begin(), pose.mocap_quat.end(), rd->mocap_quat);
+  mj_forward(rm, rd);
+  run_pose_t_ = pose.t;
+  Invalidate();
+  return true;
+}
+
+void Viewport::ClearRunPose() {
+  if (!run_data_) return;
+  run_data_.reset();
+  run_model_.reset();
   Invalidate();
 }
 
@@ -135,7 +169,7 @@ const QImage& Viewport::RenderNow() {
   std::vector<std::string> frames;
   for (const FrameSpec& f : cell_->station().spec.frames) frames.push_back(f.name);
   try {
-    o.frames = render::FrameMarkers(*data_, frames, 0.03);
+    if (!run_data_) o.frames = render::FrameMarkers(*data_, frames, 0.03);
   } catch (const std::exception& e) {
     emit log(QString("viewport: frames: ") + e.what(), true);
   }
@@ -144,7 +178,8 @@ const QImage& Viewport::RenderNow() {
   if (selection_.kind == ItemKind::kPart || selection_.kind == ItemKind::kFixture)
     o.highlight_body = render::FindBody(*cell_, selection_.name);
   try {
-    const render::Image img = renderer_->Render(data_->mj_model(), data_->mutable_mj(), camera_, o);
+    const render::Image img = run_data_ ? renderer_->Render(run_model_.get(), run_data_.get(), camera_, o)
+                                        : renderer_->Render(data_->mj_model(), data_->mutable_mj(), camera_, o);
     image_ = QImage(img.rgba.data(), img.width, img.height, 4 * img.width, QImage::Format_RGBA8888).copy();
     ++render_count_;
   } catch (const std::exception& e) {  // the GUI never aborts (STYLE.md 4)
@@ -167,8 +202,9 @@ void Viewport::paintEvent(QPaintEvent*) {
   }
   p.drawImage(0, 0, img);
   static const char* kViewNames[] = {"Iso", "Front", "Top", "Side"};
-  const QString caption = QString("%1 view   |   left-drag orbit   right-drag pan   wheel zoom   click select")
-                              .arg(kViewNames[static_cast<int>(view_)]);
+  QString caption = QString("%1 view   |   left-drag orbit   right-drag pan   wheel zoom   click select")
+                        .arg(kViewNames[static_cast<int>(view_)]);
+  if (run_data_) caption += QString("   |   run  t = %1 s").arg(run_pose_t_, 0, 'f', 2);
   QFont f = font();
   f.setPointSizeF(9);
   p.setFont(f);

@@ -9,6 +9,10 @@
 // (the body under the pixel -> its part, fixture, sensor or robot). Station frames are drawn
 // as RGB = xyz arrows; the selected part or fixture is highlighted, a selected frame drawn
 // larger.
+//
+// A run (the Run dock) animates it: ShowRunPose draws the cell in a pose the run's worker
+// copied (its qpos, mocap and body poses), in a model and data of the viewport's own; the
+// station's frames are not drawn then (they would stand where the parts were at the start).
 
 #include <memory>
 #include <optional>
@@ -25,6 +29,7 @@
 namespace fc::studio {
 
 class StudioDocument;
+struct RunPose;
 
 // The world point under pixel (x, y) (top-left origin, pixel centres at +0.5) seen by
 // `camera` in an image of width x height: a ray cast into the model in the state of `d`
@@ -58,6 +63,14 @@ class Viewport : public QWidget {
   const render::Renderer* renderer() const { return renderer_.get(); }
   const std::string& scene_error() const { return scene_error_; }
 
+  // Draws the cell in a run's pose; false (and the pose is not shown) when it comes from
+  // another model than the scene's (the station was edited since the run was started).
+  bool ShowRunPose(const RunPose& pose);
+  // Back to the settled station.
+  void ClearRunPose();
+  bool showing_run_pose() const { return run_data_ != nullptr; }
+  double run_pose_time() const { return run_pose_t_; }
+
   // What a click at widget pixel (x, y) picks (as mouseReleaseEvent does).
   ItemRef PickAt(int x, int y);
   // The world point under widget pixel (x, y), if any.
@@ -88,6 +101,15 @@ class Viewport : public QWidget {
   std::shared_ptr<const SimCell> cell_;
   std::unique_ptr<SimCellData> data_;
   std::unique_ptr<render::Renderer> renderer_;
+  struct MjModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  struct MjDataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+  std::unique_ptr<mjModel, MjModelDeleter> run_model_;   // a copy of the scene's, with the run's body poses
+  std::unique_ptr<mjData, MjDataDeleter> run_data_;      // null: the settled station is drawn
+  double run_pose_t_ = 0.0;
   render::OrbitCamera camera_;
   render::NamedView view_ = render::NamedView::kIso;
   bool camera_set_ = false;
