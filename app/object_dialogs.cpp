@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -36,6 +37,23 @@ QStringList Arms(const StudioDocument& d) {
 QString AttributeOf(const std::string& field) {
   const size_t at = field.rfind("/@");
   return at == std::string::npos ? QString() : Q(field.substr(at + 2));
+}
+// The red message line under a dialog's fields and its OK / Cancel: OK accepts only when
+// `apply` succeeds (a refused edit keeps the dialog open with its message).
+QLabel* AddMessageAndButtons(QDialog* dialog, QBoxLayout* outer, std::function<bool()> apply) {
+  auto* message = new QLabel(dialog);
+  message->setObjectName("message");
+  message->setWordWrap(true);
+  message->setStyleSheet("color: #c01818;");
+  outer->addWidget(message);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
+  buttons->button(QDialogButtonBox::Ok)->setObjectName("ok");
+  outer->addWidget(buttons);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, [dialog, apply] {
+    if (apply()) dialog->accept();
+  });
+  QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+  return message;
 }
 }  // namespace
 
@@ -133,18 +151,7 @@ AddObjectDialog::AddObjectDialog(StudioDocument* doc, NewObjectKind kind, QWidge
     AddField("pitch", "pitch [deg]", "0");
     AddField("yaw", "yaw [deg]", "0");
   }
-  message_ = new QLabel(this);
-  message_->setObjectName("message");
-  message_->setWordWrap(true);
-  message_->setStyleSheet("color: #c01818;");
-  outer->addWidget(message_);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  buttons->button(QDialogButtonBox::Ok)->setObjectName("ok");
-  outer->addWidget(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, this, [this] {
-    if (Apply().ok) accept();
-  });
-  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  message_ = AddMessageAndButtons(this, outer, [this] { return Apply().ok; });
   setMinimumWidth(420);
 }
 
@@ -377,18 +384,7 @@ OperationDialog::OperationDialog(StudioDocument* doc, const std::string& id, QWi
   add_combo("grasp_frame", "Grasp: TCP frame on the part", frames, g ? g->frame : "");
   add_combo("tool", "Grasp: gripper tool", tools, g ? g->tool : "");
   add_field("approach", "Grasp: approach [mm]", QString::number((g ? g->approach : 0.05) * 1000.0));
-  message_ = new QLabel(this);
-  message_->setObjectName("message");
-  message_->setWordWrap(true);
-  message_->setStyleSheet("color: #c01818;");
-  outer->addWidget(message_);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  buttons->button(QDialogButtonBox::Ok)->setObjectName("ok");
-  outer->addWidget(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, this, [this] {
-    if (Apply().ok) accept();
-  });
-  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  message_ = AddMessageAndButtons(this, outer, [this] { return Apply().ok; });
   setMinimumWidth(460);
 }
 

@@ -450,7 +450,7 @@ std::vector<TaskTiming> TaskTimings(const RunResult& run) {
   std::map<std::string, size_t> row_of;  // task name -> row
   for (size_t i = 0; i < run.steps.size(); ++i) {
     const StepRecord& s = run.steps[i];
-    if (s.task_id < 0) continue;
+    if (s.task.empty()) continue;
     auto it = row_of.find(s.task);
     if (it == row_of.end()) {
       TaskTiming t;

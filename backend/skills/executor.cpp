@@ -44,7 +44,6 @@ class Run {
     s.arm = arm;
     s.t_start = data_.time();
     s.task = task_ != nullptr ? task_->task : "";
-    s.task_id = task_ != nullptr ? task_->task_id : -1;
     result_.steps.push_back(s);
     open_step_ = static_cast<int>(result_.steps.size()) - 1;
   }
@@ -761,7 +760,6 @@ bool Run::Parallel(const Instruction& par) {
       r.arm = in.arm;
       r.t_start = data_.time();
       r.task = in.task;
-      r.task_id = in.task_id;
       result_.steps.push_back(r);
       b.step = static_cast<int>(result_.steps.size()) - 1;
       b.t_start = data_.time();

@@ -52,7 +52,6 @@ struct StepRecord {
   double threshold = 0.0;             // skill states: threshold [N]
   int search_output = -1;             // skill states: 0..5
   std::string task;                   // the program's <task> it belongs to, or ""
-  int task_id = -1;                   // which <task> element, or -1
 };
 
 // Signals every 4 ms. Skill quantities are NaN outside skills.

@@ -216,33 +216,25 @@ Project LoadProject(const std::string& path_in) {
     return in;
   };
   // <task name="..."> groups instructions into one row of the report's task table (thesis
-  // Table 3.1: "Pick yellow box", "Lift and turn ..."); tasks do not nest.
-  int tasks = 0;
-  // (tasks do not nest: a <task> is no child of a <task>)
-  auto open_task = [&](const Element& t, std::string* name, int* id) {
+  // Table 3.1: "Pick yellow box", "Lift and turn ..."); tasks do not nest (a <task> is no
+  // child of a <task>).
+  auto task_name = [](const Element& t) {
     t.AllowAttributes({"name"});
-    *name = t.String("name");
-    if (name->empty()) t.Fail("@name", "a task needs a name");
-    *id = tasks++;
+    const std::string name = t.String("name");
+    if (name.empty()) t.Fail("@name", "a task needs a name");
+    return name;
   };
-  auto tag = [](Instruction* in, const std::string& task, int id) {
-    if (task.empty()) return;
-    in->task = task;
-    in->task_id = id;
-  };
-  std::function<void(const Element&, const std::string&, int)> top;
-  top = [&](const Element& e, const std::string& task, int task_id) {
+  std::function<void(const Element&, const std::string&)> top;
+  top = [&](const Element& e, const std::string& task) {
     if (e.Name() == "task") {
-      std::string name;
-      int id = -1;
-      open_task(e, &name, &id);
+      const std::string name = task_name(e);
       e.AllowChildren({"movej", "movel", "grip", "release", "wait", "skill", "parallel"});
-      for (const Element& c : e.Children()) top(c, name, id);
+      for (const Element& c : e.Children()) top(c, name);
       return;
     }
     if (e.Name() != "parallel") {
       Instruction in = parse(e);
-      tag(&in, task, task_id);
+      in.task = task;
       p.program.push_back(std::move(in));
       return;
     }
@@ -253,7 +245,7 @@ Project LoadProject(const std::string& path_in) {
     par.kind = Instruction::Kind::kParallel;
     par.line = e.line();
     par.label = "parallel";
-    tag(&par, task, task_id);
+    par.task = task;
     std::vector<std::string> arms;
     for (const Element& q : e.Children("sequence")) {
       q.AllowAttributes({"arm"});
@@ -264,14 +256,12 @@ Project LoadProject(const std::string& path_in) {
         if (other == arm) q.Fail("@arm", "two sequences for " + arm);
       arms.push_back(arm);
       std::vector<Instruction> seq;
-      std::function<void(const Element&, const std::string&, int)> native;
-      native = [&](const Element& c, const std::string& t, int id) {
+      std::function<void(const Element&, const std::string&)> native;
+      native = [&](const Element& c, const std::string& t) {
         if (c.Name() == "task") {
-          std::string name;
-          int sub = -1;
-          open_task(c, &name, &sub);
+          const std::string name = task_name(c);
           c.AllowChildren({"movej", "movel", "grip", "release", "wait", "skill"});
-          for (const Element& cc : c.Children()) native(cc, name, sub);
+          for (const Element& cc : c.Children()) native(cc, name);
           return;
         }
         Instruction in = parse(c);
@@ -280,16 +270,16 @@ Project LoadProject(const std::string& path_in) {
         // a one-arm skill runs in its arm's sequence; a two-arm skill drives both arms
         if (in.kind == Instruction::Kind::kSkill && in.skill->two_arm())
           c.Fail("@arm2", "a two-arm skill cannot run in one arm's sequence");
-        tag(&in, t, id);
+        in.task = t;
         seq.push_back(std::move(in));
       };
-      for (const Element& c : q.Children()) native(c, task, task_id);
+      for (const Element& c : q.Children()) native(c, task);
       par.branches.push_back(std::move(seq));
     }
     if (par.branches.size() < 2) e.Fail("sequence", "a <parallel> needs sequences for two arms");
     p.program.push_back(std::move(par));
   };
-  for (const Element& e : progs[0].Children()) top(e, "", -1);
+  for (const Element& e : progs[0].Children()) top(e, "");
   for (const Element& s : root.Children("success")) {
     s.AllowChildren({"pose"});
     for (const Element& e : s.Children("pose")) {

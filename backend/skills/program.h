@@ -34,7 +34,6 @@ struct Instruction {
                                    // really is (reports compare grasp estimates with it)
   std::string label;               // shown in logs: "movel grasp_box", "skill box_in_fixture"
   std::string task;                // the <task> it is part of ("Pick yellow box"), or ""
-  int task_id = -1;                // which <task> element (one row of the task table), or -1
   std::vector<std::vector<Instruction>> branches;  // Parallel: one native sequence per arm
   int line = 0;
 };

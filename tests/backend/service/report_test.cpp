@@ -163,15 +163,12 @@ TEST(SkillTimings, SkillSpansOtherArmsStepsAndRevisitedStates) {
 
 TEST(TaskTimings, StepsOfATaskNameAreOneRowWithEveryArmThatRanThem) {
   RunResult r = TwoArmRun();
-  auto tag = [&](size_t i, const char* task, int id) {
-    r.steps[i].task = task;
-    r.steps[i].task_id = id;
-  };
-  tag(0, "Pick box", 0);               // left 0.0-0.5
-  tag(2, "Pick box", 0);               // left 0.5-1.2
-  tag(1, "Home right", 1);             // right 0.3-1.0
-  for (size_t i = 3; i < 6; ++i) tag(i, "Box in fixture", 2);  // the skill, 1.2-2.5
-  tag(7, "Box in fixture", 3);         // a second <task> of the same name: same row
+  auto tag = [&](size_t i, const char* task) { r.steps[i].task = task; };
+  tag(0, "Pick box");               // left 0.0-0.5
+  tag(2, "Pick box");               // left 0.5-1.2
+  tag(1, "Home right");             // right 0.3-1.0
+  for (size_t i = 3; i < 6; ++i) tag(i, "Box in fixture");  // the skill, 1.2-2.5
+  tag(7, "Box in fixture");  // a second <task> of the same name: same row
   r.steps[4].arm = "yumi/left+yumi/right";  // a two-arm skill's step names both arms
   const std::vector<TaskTiming> t = TaskTimings(r);
   ASSERT_EQ(t.size(), 3u);
