@@ -313,6 +313,23 @@ std::string LoadError(const std::string& from, const std::string& to) {
   return "";
 }
 
+TEST(RunObserverTest, SeesTheCellAfterEverySampleAndChangesNothing) {
+  // RunOptions::observer (render --at, the studio's animation): called once per logged sample
+  // with the cell at that sample's time; a run with an observer equals one without.
+  const Loaded& l = Load("box-in-fixture");
+  RunOptions o;
+  o.seed = 3;
+  const RunResult plain = RunProject(l.project, l.cell, o);
+  std::vector<double> seen;
+  o.observer = [&](SimCellData* d) { seen.push_back(d->time()); };
+  const RunResult observed = RunProject(l.project, l.cell, o);
+  ASSERT_EQ(seen.size(), observed.samples.size());
+  for (size_t i = 0; i < seen.size(); ++i) ASSERT_DOUBLE_EQ(seen[i], observed.samples[i].t);
+  EXPECT_EQ(observed.cycle_time_s, plain.cycle_time_s);
+  EXPECT_EQ(observed.steps.size(), plain.steps.size());
+  EXPECT_EQ(observed.outcome, plain.outcome);
+}
+
 TEST(ParallelProgramTest, BadSequencesNameFileLineAndField) {
   EXPECT_NE(LoadError("<sequence arm=\"yumi/right\">", "<sequence arm=\"yumi/left\">")
                 .find("@arm: two sequences for yumi/left"),

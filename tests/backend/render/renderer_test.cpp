@@ -14,6 +14,7 @@
 #include "backend/render/cell_scene.h"
 #include "backend/render/renderer.h"
 #include "backend/skills/program.h"
+#include "station/errors.h"
 
 namespace fc::render {
 namespace {
@@ -171,6 +172,42 @@ TEST_P(RendererTest, HighlightRecoloursOnlyThePart) {
   const auto a = plain.Pixel(int(x), int(y)), b = lit.Pixel(int(x), int(y));
   EXPECT_NE(a, b);
   EXPECT_EQ(plain.Pixel(1, 1), lit.Pixel(1, 1));
+}
+
+TEST_P(RendererTest, FocusFitsTheViewToThePart) {
+  // The part's highlight covers many more pixels when the view is fitted to it, and its centre
+  // lies near the image's centre; an unknown body is refused naming the field.
+  auto lit_pixels = [&](const std::string& focus) {
+    SnapshotOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    o.focus = focus;
+    const Image plain = RenderSnapshot(renderer_.get(), data_.get(), o);
+    o.highlight = GetParam().part;
+    const Image lit = RenderSnapshot(renderer_.get(), data_.get(), o);
+    if (!focus.empty()) Save(lit, Name("focus"));
+    int n = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) n += plain.Pixel(x, y) != lit.Pixel(x, y);
+    return n;
+  };
+  const int whole = lit_pixels("");
+  const int fitted = lit_pixels(GetParam().part);
+  EXPECT_GT(fitted, 4 * whole) << whole << " vs " << fitted;
+  double x, y;
+  ASSERT_TRUE(renderer_->Project(data_->TruePartPose(GetParam().part).translation(), &x, &y));
+  EXPECT_NEAR(x, kWidth / 2.0, 0.15 * kWidth);
+  EXPECT_NEAR(y, kHeight / 2.0, 0.25 * kHeight);
+  SnapshotOptions bad;
+  bad.width = kWidth;
+  bad.height = kHeight;
+  bad.focus = "nothing_here";
+  try {
+    RenderSnapshot(renderer_.get(), data_.get(), bad);
+    ADD_FAILURE() << "an unknown focus was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "focus");
+  }
 }
 
 TEST_P(RendererTest, RendersAreDeterministic) {
