@@ -1,5 +1,7 @@
 #include "app/run_controller.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include <mujoco/mujoco.h>
@@ -9,7 +11,6 @@ namespace fc::studio {
 const char* RunPhaseName(RunPhase p) {
   switch (p) {
     case RunPhase::kIdle: return "idle";
-    case RunPhase::kTimeline: return "timeline";
     case RunPhase::kRunning: return "running";
     case RunPhase::kPaused: return "paused";
     case RunPhase::kFinished: return "finished";
@@ -32,30 +33,26 @@ bool RunController::Start(Project project, const RunRequest& request) {
   if (worker_.joinable()) worker_.join();
   project_ = std::move(project);
   request_ = request;
-  timeline_ = RunResult();
   result_ = RunResult();
   has_result_ = false;
-  matched_ = false;
   error_.clear();
   stop_ = false;
   update_pending_ = false;
-  step_starts_.clear();
-  timeline_forces_.clear();
-  live_sensor_ = -1;
   sample_ = 0;
-  begun_seen_ = 0;
   pose_template_ = RunPose();
   latest_pose_ = RunPose();
-  last_publish_ = last_pose_ = std::chrono::steady_clock::time_point();
+  last_publish_ = last_pose_ = last_steps_ = std::chrono::steady_clock::time_point();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     done_ = false;
-    phase_ = RunPhase::kTimeline;
+    phase_ = RunPhase::kRunning;
     paused_ = false;
     pause_requested_ = request.pause_at_start;
     step_target_ = -1;
-    sim_time_ = expected_time_ = 0.0;
+    sim_time_ = 0.0;
+    expected_time_ = std::max(0.0, request.expected_time_s);
     begun_ = 0;
+    steps_.clear();
     new_forces_.clear();
     new_pose_.reset();
   }
@@ -123,6 +120,16 @@ double RunController::sim_time() const {
   return sim_time_;
 }
 
+std::vector<StepRecord> RunController::steps() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return steps_;
+}
+
+std::string RunController::logged_sensor() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return logged_sensor_;
+}
+
 RunUpdate RunController::TakeUpdate() {
   std::lock_guard<std::mutex> lock(mutex_);
   update_pending_ = false;
@@ -159,13 +166,14 @@ void RunController::Publish(bool force) {
   emit updated();
 }
 
-bool RunController::Progress(double sim_time) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (phase_ == RunPhase::kTimeline) sim_time_ = sim_time;
+bool RunController::Progress(double) { return !stop_; }
+
+void RunController::CopySteps(const RunResult& sofar) {
+  steps_.resize(sofar.steps.size());
+  for (size_t i = 0; i < sofar.steps.size(); ++i) {
+    steps_[i] = sofar.steps[i];
+    if (steps_[i].fired_by.empty()) steps_[i].t_end = std::numeric_limits<double>::infinity();
   }
-  Publish(false);
-  return !stop_;
 }
 
 void RunController::CopyPose(const SimCellData& data, RunPose* pose) const {
@@ -178,7 +186,7 @@ void RunController::CopyPose(const SimCellData& data, RunPose* pose) const {
   pose->mocap_quat.assign(d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
 }
 
-void RunController::Observe(SimCellData* data) {
+void RunController::Observe(SimCellData* data, const RunResult& sofar) {
   const double t = data->time();
   if (sample_ == 0) {
     // the model's body poses (fixture offsets drawn before Start) do not change in a run
@@ -189,21 +197,22 @@ void RunController::Observe(SimCellData* data) {
     pose_template_.body_pos.assign(m->body_pos, m->body_pos + 3 * m->nbody);
     pose_template_.body_quat.assign(m->body_quat, m->body_quat + 4 * m->nbody);
   }
-  // an estimated sensor has no reading in the cell: the timeline's sample (the same run)
-  Vector3 f_S = Vector3::Zero();
-  if (live_sensor_ >= 0) f_S = data->ReadFt(live_sensor_).F_S_S.head<3>();
-  else if (sample_ < static_cast<int>(timeline_forces_.size())) f_S = timeline_forces_[sample_];
+  // the logged sensor as the run logs it (an estimated one included)
+  const Vector3 f_S = sofar.samples.back().F_S_S.head<3>();
   const bool plot = sample_ % kForceDecimation == 0;
   ++sample_;
-  while (begun_seen_ < static_cast<int>(step_starts_.size()) && step_starts_[begun_seen_] < t) ++begun_seen_;
+  const int begun = static_cast<int>(sofar.steps.size());
+  const auto now = std::chrono::steady_clock::now();
 
   bool pause_now = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     sim_time_ = t;
-    begun_ = begun_seen_;
+    if (sample_ == 1) logged_sensor_ = sofar.logged_sensor;
+    const bool new_step = begun != begun_;
+    begun_ = begun;
     if (plot) new_forces_.push_back({t, f_S});
-    if (step_target_ >= 0 && begun_seen_ >= step_target_) {
+    if (step_target_ >= 0 && begun >= step_target_) {
       step_target_ = -1;
       paused_ = true;
     }
@@ -212,9 +221,12 @@ void RunController::Observe(SimCellData* data) {
       paused_ = true;
     }
     pause_now = paused_ && !stop_;
+    if (new_step || pause_now || now - last_steps_ >= kPublishPeriod) {
+      last_steps_ = now;
+      CopySteps(sofar);
+    }
   }
   CopyPose(*data, &latest_pose_);
-  const auto now = std::chrono::steady_clock::now();
   if (pause_now || now - last_pose_ >= kPublishPeriod) {
     last_pose_ = now;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -238,31 +250,13 @@ void RunController::Work() {
     const ProgressFn progress = [this](double t) { return Progress(t); };
     RunOptions o;
     o.seed = request_.seed;
-    timeline_ = RunProject(project_, cell, o, progress);
-    if (timeline_.outcome == "cancelled") {
-      result_ = timeline_;
-      has_result_ = true;
-    } else {
-      for (const StepRecord& s : timeline_.steps) step_starts_.push_back(s.t_start);
-      for (const RunSample& s : timeline_.samples) timeline_forces_.push_back(s.F_S_S.head<3>());
-      if (!timeline_.logged_sensor.empty()) live_sensor_ = cell->FindSensor(timeline_.logged_sensor);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        expected_time_ = timeline_.samples.empty() ? timeline_.cycle_time_s : timeline_.samples.back().t;
-      }
-      SetPhase(RunPhase::kRunning);
-      o.observer = [this](SimCellData* d) { Observe(d); };
-      result_ = RunProject(project_, cell, o, progress);
-      has_result_ = true;
-      if (sample_ > 0) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        new_pose_ = latest_pose_;
-      }
-      matched_ = result_.outcome == "cancelled" ||
-                 (result_.steps.size() == timeline_.steps.size() &&
-                  result_.samples.size() == timeline_.samples.size() &&
-                  result_.cycle_time_s == timeline_.cycle_time_s);
-    }
+    o.observer = [this](SimCellData* d, const RunResult& sofar) { Observe(d, sofar); };
+    result_ = RunProject(project_, cell, o, progress);
+    has_result_ = true;
+    std::lock_guard<std::mutex> lock(mutex_);
+    CopySteps(result_);
+    begun_ = static_cast<int>(result_.steps.size());
+    if (sample_ > 0) new_pose_ = latest_pose_;
   } catch (const std::exception& e) {  // the GUI never aborts (STYLE.md 4)
     error_ = e.what();
   }

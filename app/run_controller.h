@@ -4,13 +4,9 @@
 // the service's jobs make (RunJob), with Stop, Pause/Resume and "step one state", and what a
 // view needs published at a throttled rate (force samples, the cell's pose, the active state).
 //
-// The executor's observer sees each sample's cell but not the steps it records, so the state
-// of a sample is not known while running. The controller therefore runs twice: a first pass
-// (kTimeline, no observer) gives the steps with their start times; the second pass, with the
-// same seed and so the same samples (RunProject is deterministic), is the one shown, paused
-// and returned, its states found from the first pass's start times. A step that starts at
-// time t_start begins after the sample at t_start, so sample t belongs to the steps whose
-// t_start < t (RunResult::steps are in order of t_start).
+// The executor's observer sees each sample's cell and the run so far; the controller copies
+// what the GUI shows from it (the steps begun, the logged sensor's force, the pose) and
+// pauses in it. The run is simulated once; what it returns is RunProject's result.
 //
 // Threads: the worker blocks only in the observer while paused, waiting on a condition that
 // Stop, Resume and Step also signal; the GUI thread never waits for the worker except in
@@ -38,9 +34,8 @@ namespace fc::studio {
 
 enum class RunPhase {
   kIdle,       // never started
-  kTimeline,   // the first pass (the state timeline) runs
-  kRunning,    // the shown pass runs
-  kPaused,     // the shown pass waits in its observer
+  kRunning,    // the run goes on
+  kPaused,     // the run waits in its observer
   kFinished,   // done: succeeded, failed, cancelled or an error (RunController::error())
 };
 const char* RunPhaseName(RunPhase p);
@@ -58,8 +53,9 @@ struct RunPose {
   std::vector<double> body_quat;      // 4 nbody (w x y z)
 };
 
-// One plotted sample of the logged F/T sensor (RunResult::logged_sensor): its measured force
-// on the robot side, in the sensor frame S [N], every kForceDecimation-th sample.
+// One plotted sample of the logged F/T sensor (RunResult::logged_sensor): its measured (or,
+// for an estimated sensor, estimated) force on the robot side, in the sensor frame S [N],
+// every kForceDecimation-th sample.
 struct RunForceSample {
   double t = 0.0;                     // [s]
   Vector3 f_S = Vector3::Zero();      // [N]
@@ -68,16 +64,18 @@ struct RunForceSample {
 // What changed since the last TakeUpdate (GUI thread).
 struct RunUpdate {
   RunPhase phase = RunPhase::kIdle;
-  double sim_time_s = 0.0;            // simulated time of the pass that runs [s]
-  double expected_time_s = 0.0;       // the timeline's end [s]; 0 during the first pass
-  int begun = 0;                      // steps of the timeline begun in the shown pass
+  double sim_time_s = 0.0;            // simulated time of the run [s]
+  double expected_time_s = 0.0;       // RunRequest::expected_time_s [s]; 0: not known
+  int begun = 0;                      // steps begun (RunController::steps())
   std::vector<RunForceSample> forces; // new samples, in time order
   std::optional<RunPose> pose;        // the latest pose, when there is a new one
 };
 
 struct RunRequest {
   uint64_t seed = 1;
-  bool pause_at_start = false;        // pause at the shown pass's first sample
+  bool pause_at_start = false;        // pause at the run's first sample
+  // The run's expected end, for the progress (the last run of the project) [s]; 0: unknown.
+  double expected_time_s = 0.0;
 };
 
 class RunController : public QObject {
@@ -96,7 +94,7 @@ class RunController : public QObject {
   // Cancels: the run ends "cancelled" at its next progress report (every simulated second)
   // and a paused run goes on to it.
   void Stop();
-  // Pauses at the next sample of the shown pass (a first-pass run pauses at its first one).
+  // Pauses at the next sample.
   void Pause();
   void Resume();
   // Runs on until the next state begins, then pauses (at that state's first sample).
@@ -110,19 +108,20 @@ class RunController : public QObject {
   // GUI thread: the news since the last call.
   RunUpdate TakeUpdate();
 
-  // After finished: the shown pass (its outcome is "cancelled" when stopped), or empty.
+  // After finished: the run (its outcome is "cancelled" when stopped), or empty.
   const RunResult& result() const { return result_; }
   bool has_result() const { return has_result_.load(); }
-  // The first pass: the steps and their times (set once it finished).
-  const RunResult& timeline() const { return timeline_; }
+  // The steps begun so far, as of the last sample published (any thread; a copy). A step
+  // that still runs has an empty fired_by and t_end = +inf.
+  std::vector<StepRecord> steps() const;
+  // The sensor the run logs and plots (RunResult::logged_sensor), once the run has begun.
+  std::string logged_sensor() const;
   const Project& project() const { return project_; }
   uint64_t seed() const { return request_.seed; }
   // Why the run could not be made (a project or simulation error), "" otherwise.
   const std::string& error() const { return error_; }
-  // The shown pass gave the same steps and samples as the timeline (after finished).
-  bool matched_timeline() const { return matched_; }
 
-  // The steps begun (shown pass) and the simulated time, as of now.
+  // The steps begun and the simulated time, as of now.
   int begun() const;
   double sim_time() const;
 
@@ -139,7 +138,8 @@ class RunController : public QObject {
 
  private:
   void Work();
-  void Observe(SimCellData* data);
+  void Observe(SimCellData* data, const RunResult& sofar);
+  void CopySteps(const RunResult& sofar);   // into steps_, under mutex_
   bool Progress(double sim_time);
   void SetPhase(RunPhase p);
   void Publish(bool force);
@@ -162,22 +162,19 @@ class RunController : public QObject {
   // live state, under mutex_
   double sim_time_ = 0.0, expected_time_ = 0.0;
   int begun_ = 0;
+  std::vector<StepRecord> steps_;
+  std::string logged_sensor_;
   std::vector<RunForceSample> new_forces_;
   std::optional<RunPose> new_pose_;
 
-  // worker-only during a pass
-  std::vector<double> step_starts_;   // the timeline's t_start per step
-  std::vector<Vector3> timeline_forces_;  // the timeline's F_S_S (for an estimated sensor)
-  int live_sensor_ = -1;              // the cell's F/T index of the logged sensor, or -1
-  int sample_ = 0;                    // samples seen in the shown pass
+  // worker-only during a run
+  int sample_ = 0;                    // samples seen
   RunPose pose_template_;             // model arrays, copied once
   RunPose latest_pose_;               // the pose at the last sample seen
-  int begun_seen_ = 0;                // begun in the worker's own count
-  std::chrono::steady_clock::time_point last_publish_, last_pose_;
+  std::chrono::steady_clock::time_point last_publish_, last_pose_, last_steps_;
 
-  RunResult timeline_, result_;
+  RunResult result_;
   std::atomic<bool> has_result_{false};
-  bool matched_ = false;
   std::string error_;
 };
 

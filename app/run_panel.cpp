@@ -93,6 +93,7 @@ RunPanel::RunPanel(StudioDocument* doc, Viewport* viewport, bool interactive, QW
   progress_->setTextVisible(true);
   progress_->setFormat("not run");
   progress_->setMinimumWidth(220);
+  progress_->setToolTip("Simulated time; the bar fills against the end of this project's last run here");
   outcome_ = new QLabel("Run the project (F5): it is simulated on a worker thread.", this);
   outcome_->setObjectName("run_outcome");
   outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -221,6 +222,7 @@ EditResult RunPanel::Run() {
   last_report_.clear();
   RunRequest r;
   r.seed = seed_value();
+  if (const auto it = last_end_.find(folder); it != last_end_.end()) r.expected_time_s = it->second;
   const QString name = Q(project.name);
   if (!controller_->Start(std::move(project), r)) return EditResult::Error("a run is going on: stop it first");
   outcome_->setText(QString("running %1 with seed %2 ...").arg(name).arg(r.seed));
@@ -297,10 +299,10 @@ void RunPanel::Rescale(double t_end) {
   axis_t_->applyNiceNumbers();
 }
 
-void RunPanel::ShowStates(int begun, double t, const RunResult& run) {
-  const int n = std::min<int>(begun, static_cast<int>(run.steps.size()));
+void RunPanel::ShowStates(double t, const std::vector<StepRecord>& steps, const std::string& sensor) {
+  const int n = static_cast<int>(steps.size());
   for (int i = shown_rows_; i < n; ++i) {
-    const StepRecord& s = run.steps[i];
+    const StepRecord& s = steps[i];
     auto* item = new QTreeWidgetItem(states_);
     item->setText(kColState, Q(s.name));
     item->setText(kColKind, s.kind == "skill" ? Q(s.skill) : Q(s.kind));
@@ -311,15 +313,15 @@ void RunPanel::ShowStates(int begun, double t, const RunResult& run) {
   }
   shown_rows_ = std::max(shown_rows_, n);
   // durations of the states that have ended by t
-  for (int i = 0; i < shown_rows_; ++i) {
-    const StepRecord& s = run.steps[i];
+  for (int i = 0; i < std::min(shown_rows_, n); ++i) {
+    const StepRecord& s = steps[i];
     QTreeWidgetItem* item = states_->topLevelItem(i);
     item->setText(kColDuration, s.t_end <= t ? QString::number(s.t_end - s.t_start, 'f', 3) : QString("..."));
   }
-  ShowActiveState(n - 1, t, run);
+  ShowActiveState(n - 1, t, steps, sensor);
 }
 
-void RunPanel::ShowActiveState(int active, double t, const RunResult& run) {
+void RunPanel::ShowActiveState(int active, double t, const std::vector<StepRecord>& steps, const std::string& sensor) {
   const QBrush none, hi(QColor(255, 214, 102));
   for (int i = 0; i < states_->topLevelItemCount(); ++i) {
     QTreeWidgetItem* item = states_->topLevelItem(i);
@@ -333,15 +335,15 @@ void RunPanel::ShowActiveState(int active, double t, const RunResult& run) {
   band_hi_->clear();
   band_lo_->clear();
   threshold_->clear();
-  if (active < 0 || active >= static_cast<int>(run.steps.size())) return;
+  if (active < 0 || active >= static_cast<int>(steps.size())) return;
   if (QTreeWidgetItem* item = states_->topLevelItem(active)) states_->scrollToItem(item);
-  const StepRecord& s = run.steps[active];
+  const StepRecord& s = steps[active];
   const double t1 = std::min(s.t_end, t);
   // the band spans the force axis as it is scaled now (Rescale runs first)
   band_hi_->append({QPointF(s.t_start, axis_f_->max()), QPointF(t1, axis_f_->max())});
   band_lo_->append({QPointF(s.t_start, axis_f_->min()), QPointF(t1, axis_f_->min())});
   QString title = QString("F/T %1 (in S)  |  %2")
-                      .arg(Q(run.logged_sensor.empty() ? std::string("-") : run.logged_sensor), Q(s.name));
+                      .arg(Q(sensor.empty() ? std::string("-") : sensor), Q(s.name));
   if (s.kind == "skill" && std::isfinite(s.threshold)) {
     // across the whole time axis: readable from the state's first sample on
     threshold_->append({QPointF(axis_t_->min(), s.threshold), QPointF(axis_t_->max(), s.threshold)});
@@ -355,11 +357,6 @@ void RunPanel::OnUpdate() {
   if (u.pose && !viewport_->ShowRunPose(*u.pose) && !pose_refused_) {
     pose_refused_ = true;
     emit message("viewport: the station differs from the run's (edited since?): the run is not animated", true);
-  }
-  if (u.phase == RunPhase::kTimeline) {
-    progress_->setValue(0);
-    progress_->setFormat(QString("pass 1 (state timeline): t = %1 s").arg(u.sim_time_s, 0, 'f', 1));
-    return;
   }
   if (u.phase == RunPhase::kFinished || u.phase == RunPhase::kIdle) return;  // OnFinished shows the result
   if (!u.forces.empty()) {
@@ -377,29 +374,36 @@ void RunPanel::OnUpdate() {
     fz_->append(z);
     fn_->append(n);
   }
-  const RunResult& timeline = controller_->timeline();
-  for (int i = 0; i < std::min<int>(u.begun, static_cast<int>(timeline.steps.size())); ++i)
-    if (timeline.steps[i].kind == "skill" && std::isfinite(timeline.steps[i].threshold)) {
-      f_min_ = std::min(f_min_, timeline.steps[i].threshold);
-      f_max_ = std::max(f_max_, timeline.steps[i].threshold);
+  const std::vector<StepRecord> steps = controller_->steps();
+  for (const StepRecord& s : steps)
+    if (s.kind == "skill" && std::isfinite(s.threshold)) {
+      f_min_ = std::min(f_min_, s.threshold);
+      f_max_ = std::max(f_max_, s.threshold);
     }
   last_t_ = u.sim_time_s;
-  Rescale(std::max(u.expected_time_s, u.sim_time_s));
-  ShowStates(u.begun, u.sim_time_s, timeline);
-  const double frac = u.expected_time_s > 0.0 ? std::clamp(u.sim_time_s / u.expected_time_s, 0.0, 1.0) : 0.0;
-  progress_->setValue(static_cast<int>(std::lround(1000.0 * frac)));
-  progress_->setFormat(QString("%1t = %2 / %3 s")
-                           .arg(u.phase == RunPhase::kPaused ? "paused  " : "")
-                           .arg(u.sim_time_s, 0, 'f', 2)
-                           .arg(u.expected_time_s, 0, 'f', 2));
+  // the time axis: to the last run's end when known, else growing in 10 s pieces
+  Rescale(u.expected_time_s > u.sim_time_s ? u.expected_time_s : 10.0 * std::ceil(u.sim_time_s / 10.0 + 1e-9));
+  ShowStates(u.sim_time_s, steps, controller_->logged_sensor());
+  const QString paused = u.phase == RunPhase::kPaused ? "paused  " : "";
+  if (u.expected_time_s > 0.0) {
+    const double frac = std::clamp(u.sim_time_s / u.expected_time_s, 0.0, 0.999);
+    progress_->setValue(static_cast<int>(std::lround(1000.0 * frac)));
+    progress_->setFormat(QString("%1t = %2 / ~%3 s")
+                             .arg(paused)
+                             .arg(u.sim_time_s, 0, 'f', 2)
+                             .arg(u.expected_time_s, 0, 'f', 1));
+  } else {
+    // the first run of the project here: its length is not known, the bar shows time only
+    progress_->setValue(0);
+    progress_->setFormat(QString("%1t = %2 s").arg(paused).arg(u.sim_time_s, 0, 'f', 2));
+  }
   if (u.phase == RunPhase::kPaused) {
-    const int active = u.begun - 1;
-    outcome_->setText(active >= 0 && active < static_cast<int>(timeline.steps.size())
-                          ? QString("paused at t = %1 s in %2 (step %3 of %4)")
+    const int active = static_cast<int>(steps.size()) - 1;
+    outcome_->setText(active >= 0
+                          ? QString("paused at t = %1 s in %2 (step %3)")
                                 .arg(u.sim_time_s, 0, 'f', 3)
-                                .arg(Q(timeline.steps[active].name))
+                                .arg(Q(steps[active].name))
                                 .arg(active + 1)
-                                .arg(timeline.steps.size())
                           : QString("paused at t = %1 s").arg(u.sim_time_s, 0, 'f', 3));
   } else if (u.phase == RunPhase::kRunning) {
     outcome_->setText(QString("running: t = %1 s").arg(u.sim_time_s, 0, 'f', 2));
@@ -445,7 +449,8 @@ void RunPanel::OnFinished() {
   const double t_end = r.samples.empty() ? 0.0 : r.samples.back().t;
   Rescale(t_end);
   // every step in the table; the state the run ended in stays shaded
-  ShowStates(static_cast<int>(r.steps.size()), t_end, r);
+  ShowStates(t_end, r.steps, r.logged_sensor);
+  if (r.outcome != "cancelled" && t_end > 0.0) last_end_[doc_->project_folder()] = t_end;
   const bool cancelled = r.outcome == "cancelled";
   progress_->setValue(cancelled ? progress_->value() : 1000);
   progress_->setFormat(QString("%1: t = %2 s").arg(cancelled ? "cancelled" : r.success ? "done" : "failed").arg(t_end, 0, 'f', 2));
@@ -458,8 +463,6 @@ void RunPanel::OnFinished() {
   outcome_->setText(text);
   outcome_->setStyleSheet(r.success || cancelled ? "" : "color: #c01818; font-weight: bold;");
   emit message("run " + text, !r.success && !cancelled);
-  if (!controller_->matched_timeline())
-    emit message("run: the shown pass differed from its state timeline (the run is not deterministic)", true);
 }
 
 }  // namespace fc::studio

@@ -1,12 +1,16 @@
 #pragma once
 // The Run dock: runs the open project in simulation on a worker (RunController) without
 // freezing the window. Run (F5), Pause/Resume (F6), Step one state (F10), Stop (Shift+F5), the
-// seed, a progress bar (simulated time / the run's expected time), the states as they begin
+// seed, a progress bar (simulated time / the end of the project's last run here), the states as they begin
 // (the active one highlighted), live plots of the logged F/T sensor's force (Fx, Fy, Fz, |F|
 // in N against t in s, the active state's interval shaded and its threshold dashed) and the
 // viewport animated with the run's pose, all refreshed at RunController::kPublishPeriod.
 // "Open report" writes the finished run's report into PROJECT/reports/seed-N/ and opens
 // report.html. The slots only call the controller, the viewport and the chart.
+
+#include <map>
+#include <string>
+#include <vector>
 
 #include <QWidget>
 
@@ -72,8 +76,8 @@ class RunPanel : public QWidget {
   void OnFinished();
   void UpdateActions();
   void ClearPlots();
-  void ShowStates(int begun, double t, const RunResult& steps_from);
-  void ShowActiveState(int active, double t, const RunResult& steps_from);
+  void ShowStates(double t, const std::vector<StepRecord>& steps, const std::string& sensor);
+  void ShowActiveState(int active, double t, const std::vector<StepRecord>& steps, const std::string& sensor);
   void Rescale(double t_end);
 
   StudioDocument* doc_;
@@ -96,6 +100,7 @@ class RunPanel : public QWidget {
   int shown_rows_ = 0;
   bool pose_refused_ = false;
   std::string last_report_;
+  std::map<std::string, double> last_end_;   // project folder -> its last run's end [s]
 };
 
 }  // namespace fc::studio

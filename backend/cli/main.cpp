@@ -247,7 +247,7 @@ int RenderCommand(const std::string& project_path, const std::string& out, const
   size_t next = 0;
   fc::RunOptions ro;
   ro.seed = seed;
-  ro.observer = [&](fc::SimCellData* data) {
+  ro.observer = [&](fc::SimCellData* data, const fc::RunResult&) {
     while (next < times.size() && data->time() >= times[next] - 1e-9) {
       fc::render::WritePng(fc::render::RenderSnapshot(&renderer, data, o), file_for(times[next]));
       std::cout << project.name << " at " << times[next] << " s -> " << file_for(times[next]) << "\n";

@@ -257,7 +257,7 @@ bool Run::TickAndLog() {
   result_.peak_contact_force = std::max(result_.peak_contact_force, f);
   result_.peak_true_contact_force = std::max(result_.peak_true_contact_force, s.true_contact_force);
   result_.samples.push_back(std::move(s));
-  if (o_.observer) o_.observer(&data_);
+  if (o_.observer) o_.observer(&data_, result_);
   // a skill inside a <parallel>: the other arms' native instructions go on after each tick
   if (background_ && !background_()) return false;
   if (progress_ && result_.samples.size() % 250 == 0 && !progress_(data_.time())) {

@@ -15,6 +15,8 @@
 
 namespace fc {
 
+struct RunResult;
+
 struct RunOptions {
   uint64_t seed = 1;
   double max_time = 120.0;            // [s] of simulated time
@@ -24,9 +26,10 @@ struct RunOptions {
   // fast where no contact is expected and record where the contact came. Runs that share
   // it must run one after the other.
   SearchLearning* learning = nullptr;
-  // Called after every sample with the cell as it is then (snapshots of a run at chosen
-  // times, a viewport animating it). It must not change the simulation.
-  std::function<void(SimCellData*)> observer;
+  // Called after every sample with the cell as it is then and the run so far (its samples up
+  // to this one, the steps begun; a step still running has an empty fired_by): snapshots of a
+  // run at chosen times, a viewport animating it, a state list. It must change neither.
+  std::function<void(SimCellData*, const RunResult&)> observer;
 };
 
 // One sample of the grasp-offset Kalman filter (thesis 4.3, Fig. 4.4), in a state with
@@ -47,7 +50,7 @@ struct StepRecord {
   std::string skill;                  // skill name for skill states
   std::string arm;                    // "<robot>/<arm>" that executed the step
   double t_start = 0.0, t_end = 0.0;  // [s]
-  std::string fired_by;               // why the step ended
+  std::string fired_by;               // why the step ended ("" while it runs)
   double signal = 0.0;                // the value that fired the transition (skill states)
   double threshold = 0.0;             // skill states: threshold [N]
   int search_output = -1;             // skill states: 0..5

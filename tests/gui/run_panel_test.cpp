@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <set>
 
 #include <unistd.h>
@@ -74,8 +75,15 @@ TEST(RunControllerTest, RunEqualsADirectRunWithTheSeed) {
   ASSERT_EQ(got.samples.size(), want.samples.size());
   EXPECT_EQ(got.samples.back().F_S_S, want.samples.back().F_S_S);
   EXPECT_EQ(got.peak_contact_force, want.peak_contact_force);
-  EXPECT_TRUE(c.matched_timeline());
   EXPECT_EQ(c.begun(), static_cast<int>(want.steps.size()));
+  // the published steps are the run's, every one ended
+  const std::vector<StepRecord> shown = c.steps();
+  ASSERT_EQ(shown.size(), want.steps.size());
+  for (size_t i = 0; i < shown.size(); ++i) {
+    EXPECT_EQ(shown[i].t_end, want.steps[i].t_end) << i;
+    EXPECT_EQ(shown[i].fired_by, want.steps[i].fired_by) << i;
+  }
+  EXPECT_EQ(c.logged_sensor(), want.logged_sensor);
   EXPECT_EQ(c.phase(), RunPhase::kFinished);
 
   // the news: every plotted sample once, in order, and the pose at the last sample
@@ -158,12 +166,19 @@ TEST(RunControllerTest, PauseThenStepAdvancesByOneState) {
   RunRequest r;
   r.seed = 2;
   r.pause_at_start = true;
+  RunOptions o;
+  o.seed = 2;
+  const RunResult want = RunProject(project, SimCell::Create(project.station), o);
+  const std::vector<StepRecord>& steps = want.steps;
+  ASSERT_GE(steps.size(), 4u);
   ASSERT_TRUE(c.Start(project, r));
   ASSERT_TRUE(WaitFor([&] { return c.phase() == RunPhase::kPaused; }, 240s));
-  const std::vector<StepRecord> steps = c.timeline().steps;
-  ASSERT_GE(steps.size(), 4u);
   // paused at the first sample: the first step has begun, nothing else
   EXPECT_EQ(c.begun(), 1);
+  ASSERT_EQ(c.steps().size(), 1u);
+  EXPECT_EQ(c.steps()[0].name, steps[0].name);
+  EXPECT_TRUE(c.steps()[0].fired_by.empty());   // it runs
+  EXPECT_EQ(c.steps()[0].t_end, std::numeric_limits<double>::infinity());
   const double t_paused = c.sim_time();
   // paused means paused: the time stands
   QTest::qWait(100);
@@ -178,13 +193,17 @@ TEST(RunControllerTest, PauseThenStepAdvancesByOneState) {
     const double dt = SimCell::Create(project.station)->sample_time();
     EXPECT_GT(t, steps[k - 1].t_start) << k;
     EXPECT_LE(t, steps[k - 1].t_start + dt + 1e-9) << k;
+    // the steps shown: the run's first k, the one before ended as in the run, the last running
+    const std::vector<StepRecord> shown = c.steps();
+    ASSERT_EQ(shown.size(), static_cast<size_t>(k));
+    EXPECT_EQ(shown[k - 2].t_end, steps[k - 2].t_end) << k;
+    EXPECT_EQ(shown[k - 2].fired_by, steps[k - 2].fired_by) << k;
+    EXPECT_EQ(shown[k - 1].name, steps[k - 1].name) << k;
+    EXPECT_TRUE(shown[k - 1].fired_by.empty()) << k;
   }
   c.Resume();
   ASSERT_TRUE(c.Wait(240s));
   // pausing changed nothing in the run
-  RunOptions o;
-  o.seed = 2;
-  const RunResult want = RunProject(project, SimCell::Create(project.station), o);
   EXPECT_EQ(c.result().cycle_time_s, want.cycle_time_s);
   EXPECT_EQ(c.result().steps.size(), want.steps.size());
   EXPECT_EQ(c.result().outcome, want.outcome);
@@ -296,6 +315,16 @@ TEST_F(RunPanelTest, RunFromTheDockPlotsAnimatesAndReports) {
   for (int y = cr.top(); y <= cr.bottom(); ++y)
     for (int x = cr.left(); x <= cr.right(); ++x) dark += qGray(img.pixel(x, y)) < 60;
   EXPECT_GT(dark, 200) << path;
+
+  // a second run: the progress is against the first one's end
+  const double t_end = r.samples.back().t;
+  ASSERT_TRUE(p->Run().ok);
+  p->TogglePause();
+  ASSERT_TRUE(WaitFor([&] { return p->controller()->phase() == RunPhase::kPaused && p->progress()->format().contains("paused"); }, 240s));
+  EXPECT_TRUE(p->progress()->format().contains(QString("/ ~%1 s").arg(t_end, 0, 'f', 1)))
+      << p->progress()->format().toStdString();
+  p->Stop();
+  ASSERT_TRUE(WaitFor([&] { return !p->controller()->busy(); }, 120s));
 }
 
 TEST_F(RunPanelTest, PausedRunShowsTheActiveState) {
@@ -304,7 +333,11 @@ TEST_F(RunPanelTest, PausedRunShowsTheActiveState) {
   ASSERT_TRUE(p->Run().ok);
   p->TogglePause();   // pauses at the shown pass's first sample
   ASSERT_TRUE(WaitFor([&] { return p->controller()->phase() == RunPhase::kPaused; }, 240s));
-  const std::vector<StepRecord> steps = p->controller()->timeline().steps;
+  // the steps of the same run, from a direct run with the seed
+  const Project project = LoadProject(dir.string());
+  RunOptions o;
+  o.seed = p->seed_value();
+  const std::vector<StepRecord> steps = RunProject(project, SimCell::Create(project.station), o).steps;
   int skill = -1;   // the second skill state: one with a threshold, after some contact
   for (size_t i = 0, n = 0; i < steps.size() && skill < 0; ++i)
     if (steps[i].kind == "skill" && ++n == 2) skill = static_cast<int>(i);

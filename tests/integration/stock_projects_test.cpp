@@ -314,17 +314,36 @@ std::string LoadError(const std::string& from, const std::string& to) {
 }
 
 TEST(RunObserverTest, SeesTheCellAfterEverySampleAndChangesNothing) {
-  // RunOptions::observer (render --at, the studio's animation): called once per logged sample
-  // with the cell at that sample's time; a run with an observer equals one without.
+  // RunOptions::observer (render --at, the studio's run dock): called once per logged sample
+  // with the cell at that sample's time and the run so far (the samples up to this one, the
+  // steps begun, the running one without fired_by); a run with an observer equals one without.
   const Loaded& l = Load("box-in-fixture");
   RunOptions o;
   o.seed = 3;
   const RunResult plain = RunProject(l.project, l.cell, o);
   std::vector<double> seen;
-  o.observer = [&](SimCellData* d) { seen.push_back(d->time()); };
+  std::vector<size_t> steps_seen;
+  int bad_sofar = 0, open_steps = 0;
+  o.observer = [&](SimCellData* d, const RunResult& sofar) {
+    seen.push_back(d->time());
+    steps_seen.push_back(sofar.steps.size());
+    if (sofar.samples.size() != seen.size() || sofar.samples.back().t != d->time()) ++bad_sofar;
+    // the step that runs has begun before this sample and has not ended
+    if (!sofar.steps.empty() && sofar.steps.back().fired_by.empty() && sofar.steps.back().t_start < d->time()) ++open_steps;
+  };
   const RunResult observed = RunProject(l.project, l.cell, o);
   ASSERT_EQ(seen.size(), observed.samples.size());
   for (size_t i = 0; i < seen.size(); ++i) ASSERT_DOUBLE_EQ(seen[i], observed.samples[i].t);
+  EXPECT_EQ(bad_sofar, 0);
+  EXPECT_GT(open_steps, static_cast<int>(seen.size()) / 2);
+  // the steps appear as they begin: one by one, in order, all of them by the end
+  EXPECT_EQ(steps_seen.front(), 1u);
+  EXPECT_EQ(steps_seen.back(), observed.steps.size());
+  for (size_t i = 1; i < steps_seen.size(); ++i) ASSERT_LE(steps_seen[i] - steps_seen[i - 1], 1u) << i;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    const int k = observed.samples[i].step;   // the sample's step began before it
+    ASSERT_LT(k, static_cast<int>(steps_seen[i])) << i;
+  }
   EXPECT_EQ(observed.cycle_time_s, plain.cycle_time_s);
   EXPECT_EQ(observed.steps.size(), plain.steps.size());
   EXPECT_EQ(observed.outcome, plain.outcome);
