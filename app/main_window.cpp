@@ -23,6 +23,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QTreeView>
 
@@ -120,6 +121,16 @@ MainWindow::MainWindow(bool use_settings, bool interactive, QWidget* parent)
   statusBar()->addWidget(message_, 1);
   statusBar()->addPermanentWidget(cursor_);
   statusBar()->addPermanentWidget(units_);
+
+  // unsaved edits are autosaved (a crash loses at most one period of work); Save removes them
+  autosave_timer_ = new QTimer(this);
+  autosave_timer_->setObjectName("autosave_timer");
+  autosave_timer_->setInterval(kAutosavePeriod);
+  connect(autosave_timer_, &QTimer::timeout, this, [this] {
+    const EditResult r = doc_.Autosave();
+    if (!r.ok) Log(Q(r.message), true);
+  });
+  autosave_timer_->start();
 
   connect(viewport_, &Viewport::cursorInfo, cursor_, &QLabel::setText);
   connect(viewport_, &Viewport::picked, this, [this](const ItemRef& item) {
@@ -318,6 +329,11 @@ void MainWindow::BuildActions() {
     const QString d = QFileDialog::getExistingDirectory(this, "Save the project into a folder");
     if (!d.isEmpty()) SaveProjectAs(d);
   });
+  QAction* a_recover = file->addAction("&Recover Autosaved Edits", this, [this] { RecoverAutosave(); });
+  a_recover->setObjectName("file_recover");
+  a_recover->setToolTip("Load the unsaved edits a crashed session autosaved (an undoable edit)");
+  a_recover->setEnabled(false);
+  connect(&doc_, &StudioDocument::changed, a_recover, [this, a_recover] { a_recover->setEnabled(doc_.has_recovery()); });
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, [this] { close(); });
 
@@ -471,6 +487,28 @@ EditResult MainWindow::OpenProject(const QString& path) {
   viewport_->SetView(render::NamedView::kIso);
   ShowMessage("opened " + Q(doc_.DisplayName()), false);
   if (use_settings_) QSettings().setValue("last_project", path);
+  OfferRecovery();
+  return r;
+}
+
+void MainWindow::OfferRecovery() {
+  if (QAction* a = action("file_recover")) a->setEnabled(doc_.has_recovery());
+  if (!doc_.has_recovery()) return;
+  const QString text = QString("%1 has unsaved edits autosaved at %2 (the session did not end normally)")
+                           .arg(Q(doc_.DisplayName()), Q(doc_.recovery_time()));
+  Log(text + ": File > Recover Autosaved Edits loads them", false);
+  ShowMessage(text, false);
+  if (!interactive_ || !isVisible()) return;
+  const auto b = QMessageBox::question(this, "Recover autosaved edits", text + ".\nRecover them?",
+                                       QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+  if (b == QMessageBox::Yes) RecoverAutosave();
+}
+
+EditResult MainWindow::RecoverAutosave() {
+  const EditResult r = doc_.Recover();
+  ShowMessage(r.ok ? "recovered the autosaved edits (Undo returns to the saved station)" : Q(r.message), !r.ok);
+  Log(r.ok ? "recovered the autosaved edits of " + Q(doc_.station_path()) : Q(r.message), !r.ok);
+  if (QAction* a = action("file_recover")) a->setEnabled(doc_.has_recovery());
   return r;
 }
 
@@ -583,6 +621,7 @@ bool MainWindow::MaybeDiscard() {
                                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (b == QMessageBox::Cancel) return false;
   if (b == QMessageBox::Save) return SaveProject().ok;
+  doc_.DiscardAutosave();   // the user let the edits go: nothing to recover later
   return true;
 }
 

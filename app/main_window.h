@@ -9,6 +9,8 @@
 // (front, top, iso, side: keys 1-4); the status bar shows the units and the world point
 // under the cursor. The slots only call the document, the models and the viewport.
 
+#include <chrono>
+
 #include <QMainWindow>
 
 #include "app/object_dialogs.h"
@@ -19,6 +21,7 @@
 class QAction;
 class QLabel;
 class QPlainTextEdit;
+class QTimer;
 class QTreeView;
 
 namespace fc::studio {
@@ -35,6 +38,9 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  // Unsaved edits are autosaved this often (StudioDocument::Autosave).
+  static constexpr std::chrono::milliseconds kAutosavePeriod{30000};
+
   // use_settings: remember geometry and the last project in QSettings (off in tests);
   // interactive: ask before discarding unsaved edits (off in tests and --screenshot).
   explicit MainWindow(bool use_settings = true, bool interactive = true, QWidget* parent = nullptr);
@@ -82,6 +88,9 @@ class MainWindow : public QMainWindow {
   void UpdateTitle();
   void FitTreeColumns();
   bool MaybeDiscard();
+  // After an Open: offers the autosaved edits of a crashed session (asks when interactive).
+  void OfferRecovery();
+  EditResult RecoverAutosave();
   void ShowMessage(const QString& text, bool error);
   void OnTreeSelection();
   void AddFrame();
@@ -105,6 +114,7 @@ class MainWindow : public QMainWindow {
   ItemRef selected_;
   QAction* view_actions_[4] = {};   // indexed by render::NamedView
   bool resetting_ = false;
+  QTimer* autosave_timer_ = nullptr;   // StudioDocument::Autosave every kAutosavePeriod
 };
 
 }  // namespace fc::studio

@@ -21,6 +21,7 @@ QString Q(const std::string& s) { return QString::fromStdString(s); }
 // the library browser's drag format (library_browser.h kSkillMimeType)
 constexpr const char* kSkillMime = "application/x-forcecell-skill";
 enum Column { kStep, kOperation, kMoves, kSkill, kPlan, kColumns };
+enum ParamColumn { kParam, kValue, kUnit, kRange, kDefault, kAbout, kParamColumns };
 }  // namespace
 
 SequencePanel::SequencePanel(StudioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
@@ -61,6 +62,20 @@ SequencePanel::SequencePanel(StudioDocument* doc, QWidget* parent) : QWidget(par
   table_->viewport()->setAcceptDrops(true);
   table_->viewport()->installEventFilter(this);
   layout->addWidget(table_, 1);
+  params_title_ = new QLabel(this);
+  params_title_->setObjectName("parameters_title");
+  layout->addWidget(params_title_);
+  params_ = new QTableWidget(0, kParamColumns, this);
+  params_->setObjectName("parameter_table");
+  params_->setHorizontalHeaderLabels({"Parameter", "Value", "Unit", "Range", "Default", "What it sets"});
+  params_->verticalHeader()->setVisible(false);
+  params_->setSelectionMode(QAbstractItemView::SingleSelection);
+  params_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                           QAbstractItemView::AnyKeyPressed);
+  params_->setAlternatingRowColors(true);
+  params_->horizontalHeader()->setStretchLastSection(true);
+  params_->setToolTip("Edit a value to set it for this operation (an empty cell: the library's default)");
+  layout->addWidget(params_, 1);
   status_ = new QLabel(this);
   status_->setObjectName("sequence_status");
   status_->setWordWrap(true);
@@ -70,7 +85,14 @@ SequencePanel::SequencePanel(StudioDocument* doc, QWidget* parent) : QWidget(par
   connect(generate_, &QAction::triggered, this, [this] { Generate(); });
   connect(up_, &QAction::triggered, this, [this] { MoveCurrent(-1); });
   connect(down_, &QAction::triggered, this, [this] { MoveCurrent(+1); });
-  connect(table_, &QTableWidget::currentCellChanged, this, [this] { UpdateActions(); });
+  connect(table_, &QTableWidget::currentCellChanged, this, [this] {
+    UpdateActions();
+    if (!rebuilding_) ShowParameters();
+  });
+  connect(params_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* it) {
+    if (rebuilding_ || it->column() != kValue) return;
+    SetParameter(params_->item(it->row(), kParam)->data(Qt::UserRole).toString(), it->text().trimmed());
+  });
   connect(doc_, &StudioDocument::changed, this, [this] {
     error_.clear();
     Rebuild();
@@ -125,6 +147,77 @@ EditResult SequencePanel::PickSkill(int row, const QString& skill, int version) 
   return r;
 }
 
+EditResult SequencePanel::SetParameter(const QString& name, const QString& value) {
+  const int row = current_step();
+  const auto& steps = doc_->sequence().steps;
+  if (row < 0 || row >= static_cast<int>(steps.size())) {
+    const EditResult r = EditResult::Error("select a step to set its skill's parameters", "sequence");
+    ShowResult(r, {});
+    return r;
+  }
+  const std::string op = steps[row].operation;
+  const EditResult r = doc_->SetOperationParameter(op, name.toStdString(), value.toStdString());
+  ShowResult(r, name + " of " + Q(op) + ": " + (value.isEmpty() ? QString("default") : value));
+  if (!r.ok) ShowParameters();   // the cell shows the value the operation has again
+  return r;
+}
+
+void SequencePanel::ShowParameters() {
+  const bool was = rebuilding_;
+  rebuilding_ = true;
+  params_->clearContents();
+  params_->setRowCount(0);
+  const int row = current_step();
+  const std::optional<SkillRecord> rec = doc_->StepSkillRecord(row);
+  if (!rec) {
+    params_title_->setText(doc_->sequence().Empty() ? "Skill parameters: plan the sequence first"
+                                                    : "Skill parameters: select a step");
+    rebuilding_ = was;
+    return;
+  }
+  const SequenceStep& st = doc_->sequence().steps[row];
+  const AssemblyOperationSpec* op = nullptr;
+  for (const AssemblyOperationSpec& o : doc_->spec().assembly.operations)
+    if (o.id == st.operation) op = &o;
+  params_title_->setText(QString("Parameters of %1 v%2 in %3").arg(Q(rec->name)).arg(rec->version).arg(Q(st.operation)));
+  params_->setRowCount(static_cast<int>(rec->parameters.size()));
+  for (int i = 0; i < static_cast<int>(rec->parameters.size()); ++i) {
+    const SkillParameter& p = rec->parameters[i];
+    std::string value = p.default_value;
+    bool set = false;
+    if (op != nullptr)
+      for (const AssemblyParamSpec& v : op->params)
+        if (v.name == p.name) {
+          value = v.value;
+          set = true;
+        }
+    auto cell = [&](int col, const QString& text, bool editable) {
+      auto* it = new QTableWidgetItem(text);
+      if (!editable) it->setFlags(it->flags() & ~Qt::ItemIsEditable);
+      if (p.expert) it->setForeground(QColor("#6a6a6a"));
+      QFont f = it->font();
+      f.setBold(set && col == kValue);
+      f.setItalic(p.expert && col == kParam);
+      it->setFont(f);
+      params_->setItem(i, col, it);
+      return it;
+    };
+    QTableWidgetItem* name = cell(kParam, Q(p.name) + (p.expert ? " (expert)" : ""), false);
+    name->setData(Qt::UserRole, Q(p.name));
+    cell(kValue, Q(value), !p.at.empty())
+        ->setToolTip(p.at.empty() ? "Set by the project's frame binding" : "Goes to " + Q(p.at));
+    cell(kUnit, Q(p.unit), false);
+    cell(kRange,
+         p.min || p.max ? QString("[%1, %2]").arg(p.min ? Q(FormatDouble(*p.min)) : "", p.max ? Q(FormatDouble(*p.max)) : "")
+                        : QString("-"),
+         false);
+    cell(kDefault, Q(p.default_value), false);
+    cell(kAbout, Q(p.description), false);
+  }
+  params_->resizeColumnsToContents();
+  rebuilding_ = was;
+}
+
 void SequencePanel::UpdateActions() {
   const int row = current_step(), n = table_->rowCount();
   const bool fresh = !doc_->sequence().Empty() && !doc_->sequence().stale;
@@ -171,6 +264,7 @@ void SequencePanel::Rebuild() {
   table_->resizeColumnsToContents();
   table_->setColumnWidth(kSkill, std::max(table_->columnWidth(kSkill), 150));
   if (keep >= 0 && keep < table_->rowCount()) table_->setCurrentCell(keep, kOperation);
+  ShowParameters();
   QString text, colour = "#333";
   if (!error_.isEmpty()) {
     text = error_;

@@ -4,8 +4,10 @@
 // moves onto what, the mating skill (a combo of the library skills the station can run) and
 // the planner's description. Generate plans the current station; Up / Down reorder the steps
 // (refused where the assembly graph orders them); a pick in a combo chooses the skill. A
-// skill dragged from the library browser onto a row picks it too. Each one is a document
-// command; refusals show in the panel's status line.
+// skill dragged from the library browser onto a row picks it too. Below, the selected step's
+// skill parameters (the library record's typed parameters: value, unit, range, default; set
+// ones bold, expert ones marked) take a new value by editing its cell, an empty cell the
+// default again. Each one is a document command; refusals show in the panel's status line.
 
 #include <QWidget>
 
@@ -25,6 +27,7 @@ class SequencePanel : public QWidget {
   explicit SequencePanel(StudioDocument* doc, QWidget* parent = nullptr);
 
   QTableWidget* table() const { return table_; }
+  QTableWidget* parameters() const { return params_; }
   QComboBox* skill_combo(int row) const;
   QAction* generate_action() const { return generate_; }
   QAction* up_action() const { return up_; }
@@ -36,6 +39,8 @@ class SequencePanel : public QWidget {
   EditResult Generate();
   EditResult MoveCurrent(int delta);
   EditResult PickSkill(int row, const QString& skill, int version = 0);
+  // Sets parameter `name` of the current step's skill ("" : its default).
+  EditResult SetParameter(const QString& name, const QString& value);
 
  signals:
   void message(const QString& text, bool error);
@@ -47,9 +52,12 @@ class SequencePanel : public QWidget {
   void Rebuild();
   void ShowResult(const EditResult& r, const QString& ok_text);
   void UpdateActions();
+  void ShowParameters();
 
   StudioDocument* doc_;
   QTableWidget* table_;
+  QLabel* params_title_;
+  QTableWidget* params_;
   QLabel* status_;
   QAction* generate_;
   QAction* up_;

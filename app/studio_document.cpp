@@ -1,7 +1,11 @@
 #include "app/studio_document.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +17,7 @@
 #include "backend/library/skill_library.h"
 #include "backend/library/station_capabilities.h"
 #include "station/errors.h"
+#include "station/xml_util.h"
 
 namespace fc::studio {
 namespace fs = std::filesystem;
@@ -82,6 +87,8 @@ void StudioDocument::Reset(StationSpec spec, std::shared_ptr<const StationModel>
   model_ = std::move(model);
   station_path_ = std::move(station_path);
   project_folder_ = std::move(project_folder);
+  recovery_path_.clear();
+  recovery_time_.clear();
   undo_stack_.setClean();
   emit changed();
   emit dirtyChanged(false);
@@ -111,12 +118,88 @@ EditResult StudioDocument::Open(const std::string& path) {
     StationSpec spec = LoadStationSpec(station_path);
     auto model = std::make_shared<const StationModel>(CompileStation(spec));
     Reset(std::move(spec), std::move(model), station_path, folder);
+    // unsaved edits a crashed session autosaved, newer than the file
+    const std::string a = autosave_path();
+    std::error_code ec;
+    if (fs::exists(a) && fs::last_write_time(a, ec) > fs::last_write_time(station_path, ec)) {
+      recovery_path_ = a;
+      const auto t = std::chrono::file_clock::to_sys(fs::last_write_time(a, ec));
+      const std::time_t tt = std::chrono::system_clock::to_time_t(t);
+      char buf[32];
+      std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", std::localtime(&tt));
+      recovery_time_ = buf;
+    }
     return EditResult::Ok();
   } catch (const InputError& e) {
     return EditResult::Error(e.what(), e.field());
   } catch (const std::exception& e) {
     return EditResult::Error(path + ": " + e.what());
   }
+}
+
+std::string StudioDocument::autosave_path() const {
+  if (!station_path_.empty()) {
+    const fs::path p(station_path_);
+    return (p.parent_path() / ("." + p.filename().string() + ".autosave")).string();
+  }
+  try {
+    return (fs::path(UserDataDir("a project folder (save the station first)")) / "autosave" /
+            ("untitled-" + std::to_string(::getpid()) + ".station.xml"))
+        .string();
+  } catch (const InputError&) {
+    return "";   // no data folder: untitled stations are not autosaved
+  }
+}
+
+EditResult StudioDocument::Autosave() {
+  const std::string path = autosave_path();
+  if (path.empty()) return EditResult::Error("no folder to autosave an untitled station into");
+  std::error_code ec;
+  if (!dirty()) {
+    fs::remove(path, ec);
+    return EditResult::Ok();
+  }
+  fs::create_directories(fs::path(path).parent_path(), ec);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << "<?xml version=\"1.0\"?>\n<!-- forcecell studio autosave of " << (station_path_.empty() ? "an untitled station" : station_path_)
+        << ": unsaved edits -->\n"
+        << WriteStationSpec(spec_);
+    out.close();
+    if (!out) {
+      fs::remove(tmp, ec);
+      return EditResult::Error(path + ": cannot write the autosave");
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) return EditResult::Error(path + ": cannot write the autosave: " + ec.message());
+  return EditResult::Ok();
+}
+
+void StudioDocument::DiscardAutosave() {
+  std::error_code ec;
+  const std::string path = autosave_path();
+  if (!path.empty()) fs::remove(path, ec);
+  recovery_path_.clear();
+  recovery_time_.clear();
+}
+
+EditResult StudioDocument::Recover() {
+  if (recovery_path_.empty()) return EditResult::Error("nothing to recover");
+  StationSpec s;
+  try {
+    // parsed as the station file it stands for: references resolve from its folder
+    s = ParseStationSpec(xmlio::ReadFile(recovery_path_), station_path_, fs::path(station_path_).parent_path().string());
+  } catch (const InputError& e) {
+    return EditResult::Error(recovery_path_ + ": the autosave does not load: " + e.what(), e.field());
+  }
+  const EditResult r = Execute(new AssemblyEditCommand(this, "Recover the autosaved edits of " + QString::fromStdString(recovery_time_), std::move(s)));
+  if (r.ok) {
+    recovery_path_.clear();
+    recovery_time_.clear();
+  }
+  return r;
 }
 
 EditResult StudioDocument::Save() {
@@ -136,6 +219,7 @@ EditResult StudioDocument::Save() {
   fs::rename(tmp, station_path_, ec);
   if (ec) return EditResult::Error(station_path_ + ": cannot replace: " + ec.message());
   undo_stack_.setClean();
+  DiscardAutosave();   // saved: nothing left to recover
   return EditResult::Ok();
 }
 
@@ -216,13 +300,9 @@ AssemblySequence Plan(const StationModel& model, SkillLibrary& library, const st
     st.base = op->base;
     st.part_frame = op->part_frame;
     st.target_frame = op->target_frame;
-    st.skill = op->skill;
-    st.skill_version = op->skill_version;
-    if (st.skill_version == 0) {
-      // the latest, which the plan used (it names each version it used once)
-      for (const auto& [name, version] : plan.skills)
-        if (name == op->skill) st.skill_version = std::max(st.skill_version, version);
-    }
+    // the operation's skill, or the one the planner chose for its mating
+    st.skill = plan.skill_of[i].first;
+    st.skill_version = plan.skill_of[i].second;
     st.text = plan.steps[i];
     seq.steps.push_back(st);
   }
@@ -691,6 +771,27 @@ EditResult StudioDocument::SetOperationSkill(const std::string& operation, const
   return r;
 }
 
+EditResult StudioDocument::SetOperationParameter(const std::string& operation, const std::string& name,
+                                                 const std::string& value) {
+  try {
+    StationSpec s = spec_;
+    FindOperation(&s, operation);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  return Run<SetOperationParameterCommand>(this, operation, name, value);
+}
+
+std::optional<SkillRecord> StudioDocument::StepSkillRecord(int step) const {
+  if (step < 0 || step >= static_cast<int>(sequence_.steps.size())) return std::nullopt;
+  try {
+    SkillLibrary library = OpenLibrary(library_path_);
+    return library.Find(sequence_.steps[step].skill, sequence_.steps[step].skill_version);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 std::vector<std::string> StudioDocument::RunnableSkills() const {
   std::vector<std::string> names;
   try {
@@ -736,6 +837,15 @@ StationSpec WithOrder(const StationSpec& s0, const std::vector<std::string>& ord
   return s;
 }
 
+StationSpec WithParameter(const StationSpec& s0, const std::string& id, const std::string& name,
+                          const std::string& value) {
+  StationSpec s = s0;
+  AssemblyOperationSpec* op = FindOperation(&s, id);
+  std::erase_if(op->params, [&](const AssemblyParamSpec& p) { return p.name == name; });
+  if (!value.empty()) op->params.push_back({name, value, 0});
+  return s;
+}
+
 StationSpec WithSkill(const StationSpec& s0, const std::string& id, const std::string& skill, int version,
                       bool keep_binds) {
   StationSpec s = s0;
@@ -769,14 +879,21 @@ void MoveSequenceStepCommand::CheckSequence(const AssemblySequence& planned) con
   }
 }
 
-SetOperationSkillCommand::SetOperationSkillCommand(StudioDocument* d, const std::string& id, const std::string& skill,
-                                                   int version, bool keep_binds)
-    : StationEditCommand(d, "Skill of " + Q(id) + ": " + Q(skill), WithSkill(d->spec(), id, skill, version, keep_binds),
-                         /*replans=*/true),
-      field_prefix_("assembly/operation[" + id + "]") {}
+OperationCommand::OperationCommand(StudioDocument* d, const QString& text, StationSpec after, const std::string& id)
+    : StationEditCommand(d, text, std::move(after), /*replans=*/true), field_prefix_("assembly/operation[" + id + "]") {}
 
-bool SetOperationSkillCommand::Refuses(const InputError& e) const {
+bool OperationCommand::Refuses(const InputError& e) const {
   return e.field().rfind(field_prefix_, 0) == 0 || e.field().empty();
 }
+
+SetOperationSkillCommand::SetOperationSkillCommand(StudioDocument* d, const std::string& id, const std::string& skill,
+                                                   int version, bool keep_binds)
+    : OperationCommand(d, "Skill of " + Q(id) + ": " + Q(skill), WithSkill(d->spec(), id, skill, version, keep_binds),
+                       id) {}
+
+SetOperationParameterCommand::SetOperationParameterCommand(StudioDocument* d, const std::string& id,
+                                                           const std::string& name, const std::string& value)
+    : OperationCommand(d, Q(name) + " of " + Q(id) + ": " + (value.empty() ? QString("default") : Q(value)),
+                       WithParameter(d->spec(), id, name, value), id) {}
 
 }  // namespace fc::studio

@@ -9,12 +9,14 @@
 // leaves the document unchanged and returns the message.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <QObject>
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include "backend/library/skill_record.h"
 #include "station/station.h"
 
 namespace fc {
@@ -86,6 +88,19 @@ class StudioDocument : public QObject {
   // skills/) are copied along when FOLDER has none. The document then lives there.
   EditResult SaveAs(const std::string& folder);
 
+  // Autosave and recovery after a crash. Autosave() writes the unsaved station (atomically)
+  // to autosave_path(): beside a saved station as .<file>.autosave, for an untitled one in
+  // the user's data folder (autosave/untitled-<pid>.station.xml); with nothing unsaved it
+  // removes that file. Save removes it; DiscardAutosave() too (the user chose to lose the
+  // edits). Open finds an autosave newer than the station file: has_recovery() and
+  // recovery_time(); Recover() loads it as one undoable edit (undo gives the saved station).
+  EditResult Autosave();
+  void DiscardAutosave();
+  std::string autosave_path() const;
+  bool has_recovery() const { return !recovery_path_.empty(); }
+  const std::string& recovery_time() const { return recovery_time_; }   // "2026-12-18 14:02:11"
+  EditResult Recover();
+
   const StationSpec& spec() const { return spec_; }
   const AssemblySequence& sequence() const { return sequence_; }
   std::shared_ptr<const StationModel> model() const { return model_; }
@@ -154,6 +169,12 @@ class StudioDocument : public QObject {
   EditResult SetOperationSkill(const std::string& operation, const std::string& skill, int version = 0);
   // Skills of the library this station can run (names, sorted), for the sequence's combos.
   std::vector<std::string> RunnableSkills() const;
+  // Sets a typed parameter of the operation's library skill (<param>): value "" takes the
+  // library's default again. Replans: a value of the wrong type or out of range is refused
+  // with the planner's message (field .../skill/param[NAME]/@value).
+  EditResult SetOperationParameter(const std::string& operation, const std::string& name, const std::string& value);
+  // The library record of the sequence step's skill (the version planned), or nullopt.
+  std::optional<SkillRecord> StepSkillRecord(int step) const;
 
   // Validates the spec a command makes and, when it compiles, pushes the command (which
   // applies it). The command is deleted either way.
@@ -179,6 +200,7 @@ class StudioDocument : public QObject {
   std::string library_path_;
   std::string station_path_;
   std::string project_folder_;
+  std::string recovery_path_, recovery_time_;   // an autosave newer than the station file
   QUndoStack undo_stack_;
 };
 
@@ -272,17 +294,27 @@ class MoveSequenceStepCommand : public StationEditCommand {
   std::vector<std::string> wanted_;   // operation ids in the requested order
   std::string source_file_;
 };
-class SetOperationSkillCommand : public StationEditCommand {
+// A replanning edit of one operation: only the planner's refusal of this operation refuses it
+// (another operation may still lack a skill).
+class OperationCommand : public StationEditCommand {
  public:
-  SetOperationSkillCommand(StudioDocument* doc, const std::string& operation, const std::string& skill,
-                           int version, bool keep_binds);
+  OperationCommand(StudioDocument* doc, const QString& text, StationSpec after, const std::string& operation);
 
  protected:
-  // Only a refusal about this operation refuses the pick (another may still lack a skill).
   bool Refuses(const InputError& e) const override;
 
  private:
   std::string field_prefix_;
+};
+class SetOperationSkillCommand : public OperationCommand {
+ public:
+  SetOperationSkillCommand(StudioDocument* doc, const std::string& operation, const std::string& skill,
+                           int version, bool keep_binds);
+};
+class SetOperationParameterCommand : public OperationCommand {
+ public:
+  SetOperationParameterCommand(StudioDocument* doc, const std::string& operation, const std::string& name,
+                               const std::string& value);
 };
 
 }  // namespace fc::studio

@@ -319,7 +319,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     }
     std::set<std::string> ids;
     for (const Element& o : a.Children("operation")) {
-      o.AllowAttributes({"id", "result", "moved", "base", "after"});
+      o.AllowAttributes({"id", "result", "moved", "base", "after", "mating"});
       o.AllowChildren({"relation", "skill", "retract"});
       AssemblyOperationSpec op;
       op.id = o.String("id");
@@ -327,6 +327,7 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
       op.result = o.String("result", op.id);
       op.moved = o.String("moved");
       op.base = o.String("base");
+      op.mating = o.String("mating", "");
       std::istringstream after(o.String("after", ""));
       for (std::string id; after >> id;) op.after.push_back(id);
       op.line = o.line();
@@ -341,8 +342,8 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
       if (sk.size() > 1) sk[1].Fail("", "one <skill> per operation");
       for (const Element& k : sk) {
         k.AllowAttributes({"name", "version", "sensor", "start", "start_offset"});
-        k.AllowChildren({"bind"});
-        op.skill = k.String("name");
+        k.AllowChildren({"bind", "param"});
+        op.skill = k.String("name", "");
         op.skill_version = static_cast<int>(k.Number("version", 0));
         if (op.skill_version < 0) k.Fail("@version", "must be >= 0 (0: the latest)");
         op.sensor = k.String("sensor");
@@ -362,6 +363,14 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
             b.Fail("@part_frame", "only a tool binds to a frame on the held part");
           bs.line = b.line();
           op.binds.push_back(bs);
+        }
+        for (const Element& p : k.Children("param")) {
+          p.AllowAttributes({"name", "value"});
+          AssemblyParamSpec ps;
+          ps.name = p.String("name");
+          ps.value = p.String("value");
+          ps.line = p.line();
+          op.params.push_back(ps);
         }
       }
       for (const Element& r : o.Children("retract")) {
@@ -494,6 +503,7 @@ std::string WriteStationSpec(const StationSpec& spec) {
         << "\" approach=\"" << FormatNumber(g.approach) << "\"/>\n";
     for (const AssemblyOperationSpec& op : as.operations) {
       s << "    <operation id=\"" << op.id << "\" moved=\"" << op.moved << "\" base=\"" << op.base << "\"";
+      if (!op.mating.empty()) s << " mating=\"" << op.mating << "\"";
       if (!op.result.empty() && op.result != op.id) s << " result=\"" << op.result << "\"";
       if (!op.after.empty()) {
         s << " after=\"";
@@ -502,8 +512,10 @@ std::string WriteStationSpec(const StationSpec& spec) {
       }
       s << ">\n      <relation frame=\"" << op.part_frame << "\" target=\"" << op.target_frame
         << "\" tolerance=\"" << FormatNumber(op.tolerance) << "\"/>\n";
-      if (!op.skill.empty() || !op.sensor.empty() || !op.start.empty() || !op.binds.empty()) {
-        s << "      <skill name=\"" << op.skill << "\"";
+      if (!op.skill.empty() || !op.sensor.empty() || !op.start.empty() || !op.binds.empty() ||
+          !op.params.empty()) {
+        s << "      <skill";
+        if (!op.skill.empty()) s << " name=\"" << op.skill << "\"";
         if (op.skill_version != 0) s << " version=\"" << op.skill_version << "\"";
         s << " sensor=\"" << op.sensor << "\"";
         if (!op.start.empty()) s << " start=\"" << op.start << "\"";
@@ -512,6 +524,8 @@ std::string WriteStationSpec(const StationSpec& spec) {
           s << "        <bind " << (b.frame.empty() ? "tool=\"" + b.tool : "frame=\"" + b.frame) << "\" ";
           s << (b.part_frame.empty() ? "to=\"" + b.to : "part_frame=\"" + b.part_frame) << "\"/>\n";
         }
+        for (const AssemblyParamSpec& p : op.params)
+          s << "        <param name=\"" << p.name << "\" value=\"" << p.value << "\"/>\n";
         s << "      </skill>\n";
       }
       if (!op.retract.empty()) s << "      <retract frame=\"" << op.retract << "\"/>\n";
@@ -751,7 +765,7 @@ StationModel CompileStation(StationSpec spec) {
     need_frame(op.target_frame, op.line, f + "/relation/@target");
     if (!op.start.empty()) need_frame(op.start, op.line, f + "/skill/@start");
     if (!op.retract.empty()) need_frame(op.retract, op.line, f + "/retract/@frame");
-    if (!op.skill.empty() && !model.FindSensor(op.sensor) && !model.FindForceEstimator(op.sensor))
+    if (!op.sensor.empty() && !model.FindSensor(op.sensor) && !model.FindForceEstimator(op.sensor))
       throw InputError(file, op.line, f + "/skill/@sensor", "no sensor named '" + op.sensor + "'");
     for (const AssemblyBindSpec& b : op.binds) {
       if (!b.frame.empty()) need_frame(b.to, b.line, f + "/skill/bind/@to");

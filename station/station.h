@@ -192,6 +192,12 @@ struct AssemblyBindSpec {
   int line = 0;
 };
 
+// A value for one of the library skill's typed parameters (SkillParameter), as text.
+struct AssemblyParamSpec {
+  std::string name, value;
+  int line = 0;
+};
+
 struct AssemblyOperationSpec {
   std::string id;
   std::string result;                       // the subassembly it makes ("" : the id)
@@ -200,8 +206,10 @@ struct AssemblyOperationSpec {
   std::vector<std::string> after;           // explicit order: operations done before
   std::string part_frame, target_frame;     // the relation: these frames coincide
   double tolerance = 0.001;                 // [m] of the relation, checked after a run
-  std::string skill;                        // library skill name ("" : the user must choose)
+  std::string mating;                       // the kind of mating (SkillRecord::matings), "" : any
+  std::string skill;                        // library skill name ("" : chosen by the planner)
   int skill_version = 0;                    // 0: the latest
+  std::vector<AssemblyParamSpec> params;    // the skill's parameters set by value
   std::string sensor;
   std::string start;                        // frame where the skill starts ("" : computed)
   Vector3 start_offset = Vector3(0.0, 0.0, 0.01);  // computed start: target shifted, [m]

@@ -14,7 +14,9 @@ function(fc_add_test_suite name dir)
     FC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FC_CLI_PATH="$<$<TARGET_EXISTS:forcecell>:$<TARGET_FILE:forcecell>>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # runs record into the default skill library: the build's own, never the user's
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                       ENVIRONMENT "XDG_DATA_HOME=${PROJECT_BINARY_DIR}/test-data-home")
 endfunction()
 
 fc_add_test_suite(fc_station_tests station fc_station)

@@ -22,6 +22,7 @@
 #include "backend/library/default_library.h"
 #include "backend/library/station_capabilities.h"
 #include "backend/render/cell_scene.h"
+#include "backend/service/project_source.h"
 #include "backend/service/http_client.h"
 #include "backend/service/jobs.h"
 #include "backend/service/run_job.h"
@@ -63,27 +64,25 @@ class ProgressBar {
 // The planned sequence of operations (thesis Fig. 6.5), one numbered line each.
 void PrintSequence(const fc::AssemblyPlan& plan) {
   for (size_t i = 0; i < plan.steps.size(); ++i) std::cout << "  " << i + 1 << ". " << plan.steps[i] << "\n";
+  for (const std::string& n : plan.notes) std::cout << "  " << n << "\n";
 }
 
-// A folder with a station.xml whose <assembly> plans the program and no project.xml is run
-// by planning it first (into OUT/planned, skills from the user's library).
-std::string PlannedIfNeeded(const std::string& path, const std::string& out) {
-  const fs::path dir(path);
-  if (!fs::is_directory(dir) || fs::exists(dir / "project.xml") || !fs::exists(dir / "station.xml"))
-    return path;
-  const fc::StationModel station = fc::CompileStation(fc::LoadStationSpec((dir / "station.xml").string()));
-  if (station.spec.assembly.Empty()) return path;
-  fc::SkillLibrary lib = fc::OpenLibrary("");
-  const fc::AssemblyPlan plan = fc::PlanAssembly(station, lib, dir.filename().string());
-  const std::string planned = fc::WriteAssemblyPlan(plan, (fs::path(out) / "planned").string());
-  std::cout << "planned from the assembly graph: " << planned << "\n";
-  PrintSequence(plan);
-  return planned;
+// A folder with a station.xml whose <assembly> plans the program and no project.xml is
+// planned first (into OUT/planned, skills from the library).
+std::string PlannedIfNeeded(const std::string& path, const std::string& out, fc::SkillLibrary& lib) {
+  const fc::ProjectSource src = fc::PlanIfGraphOnly(path, lib, (fs::path(out) / "planned").string());
+  if (src.planned) {
+    std::cout << "planned from the assembly graph: " << src.path << "\n";
+    for (size_t i = 0; i < src.sequence.size(); ++i) std::cout << "  " << i + 1 << ". " << src.sequence[i] << "\n";
+    for (const std::string& n : src.notes) std::cout << "  " << n << "\n";
+  }
+  return src.path;
 }
 
 int RunCommand(const std::string& project_path, const std::string& out, uint64_t seed, int trials,
-               int jobs, const std::string& learn_path) {
-  const fc::Project project = fc::LoadProject(PlannedIfNeeded(project_path, out));
+               int jobs, const std::string& learn_path, const std::string& library_path) {
+  fc::SkillLibrary lib = fc::OpenLibrary(library_path);
+  const fc::Project project = fc::LoadProject(PlannedIfNeeded(project_path, out, lib));
   fc::RunJobOptions o;
   o.seed = seed;
   o.trials = trials;
@@ -92,6 +91,15 @@ int RunCommand(const std::string& project_path, const std::string& out, uint64_t
   o.log = &std::cout;
   ProgressBar bar(trials);
   if (trials > 0) o.trial_done = [&bar](int done, int) { bar.Update(done, "trials"); };
+  // the library skills' provenance (runs, success rate, mean time) from these runs
+  o.runs_done = [&](const std::vector<fc::RunResult>& runs) {
+    try {
+      for (const std::string& line : fc::RecordProvenance(lib, project, runs))
+        std::cout << "library " << lib.path() << ": " << line << "\n";
+    } catch (const std::exception& e) {  // the run stands; only its record is lost
+      std::cerr << "warning: provenance not recorded: " << e.what() << "\n";
+    }
+  };
   return fc::RunJob(project, out, o).success ? kExitOk : kExitTaskFailed;
 }
 
@@ -180,8 +188,13 @@ int RunOnServiceCommand(const std::string& service, const std::string& token,
 
 // `forcecell generate PROJECT --out DIR`: program.xml, SCXML, SkillSpecification and RAPID
 // (backend/codegen, thesis 6.3-6.4).
-int GenerateCommand(const std::string& project_path, const std::string& out) {
-  const fc::Project project = fc::LoadProject(project_path);
+int GenerateCommand(const std::string& project_path, const std::string& out, const std::string& library_path) {
+  std::string path = project_path;
+  if (fc::IsGraphOnlyFolder(project_path)) {
+    fc::SkillLibrary lib = fc::OpenLibrary(library_path);
+    path = PlannedIfNeeded(project_path, out, lib);
+  }
+  const fc::Project project = fc::LoadProject(path);
   const std::vector<fc::codegen::GeneratedFile> files = fc::codegen::GenerateCode(project);
   fc::codegen::WriteGeneratedFiles(files, out);
   for (const fc::codegen::GeneratedFile& f : files) std::cout << (fs::path(out) / f.path).string() << "\n";
@@ -288,6 +301,7 @@ int ValidateCommand(const std::string& file) {
 struct LibraryArgs {
   std::string path;                 // --library; "" : the default library
   std::string text, station, file, name, description, on_conflict = "fail";
+  std::string prefix, parameter;    // library search --prefix, --parameter
   std::vector<std::string> names, requires_;
   int version = 0;
   bool all_versions = false;
@@ -318,6 +332,7 @@ void PrintRecord(const fc::SkillRecord& r, const std::vector<int>& versions) {
             << ", " << q.arms << (q.arms == 1 ? " arm" : " arms") << ", gripper "
             << (q.grippers.empty() ? "none" : fc::JoinWords(q.grippers)) << ", force sensing "
             << fc::JoinWords(q.force_sensing) << (q.fixture ? ", fixture" : "") << "\n"
+            << "  matings: " << (r.matings.empty() ? "none (not an assembly skill)" : fc::JoinWords(r.matings)) << "\n"
             << "  format: " << r.format << ", hash " << r.content_hash << "\n"
             << "  provenance: " << (r.provenance.author.empty() ? "-" : r.provenance.author)
             << ", created " << r.provenance.created << ", " << r.provenance.runs << " runs, "
@@ -333,7 +348,7 @@ void PrintRecord(const fc::SkillRecord& r, const std::vector<int>& versions) {
       std::cout << " [" << (p.min ? fc::FormatDouble(*p.min) : "") << ", "
                 << (p.max ? fc::FormatDouble(*p.max) : "") << "]";
     std::cout << (p.expert ? " (expert)" : "") << (p.description.empty() ? "" : "  " + p.description)
-              << "\n";
+              << "\n      at " << (p.at.empty() ? "- (set by the project's frame binding)" : p.at) << "\n";
   }
 }
 
@@ -368,12 +383,29 @@ int LibraryCommand(CLI::App* sub, const LibraryArgs& a) {
     return kExitOk;
   }
   if (name == "search") {
-    std::vector<fc::SkillRecord> hits = a.text.empty() ? lib.List() : lib.SearchText(a.text);
-    if (!a.station.empty()) {
-      const fc::StationCapabilities caps = fc::LoadStationCapabilities(a.station);
-      std::cout << "station " << a.station << ": " << fc::Describe(caps) << "\n";
-      std::erase_if(hits, [&](const fc::SkillRecord& r) { return !fc::CanRun(caps, r.requirements); });
+    // one search key (TEXT, --name, --prefix, --parameter); --runnable-on filters any of them
+    const std::pair<const char*, std::string> keys[] = {
+        {"TEXT", a.text}, {"--name", a.name}, {"--prefix", a.prefix}, {"--parameter", a.parameter}};
+    std::string key;
+    for (const auto& [k, v] : keys) {
+      if (v.empty()) continue;
+      if (!key.empty())
+        throw fc::InputError("command line", 0, k, "give one of TEXT, --name, --prefix, --parameter (got " +
+                                                       key + " and " + k + ")");
+      key = k;
     }
+    std::optional<fc::StationCapabilities> caps;
+    if (!a.station.empty()) {
+      caps = fc::LoadStationCapabilities(a.station);
+      std::cout << "station " << a.station << ": " << fc::Describe(*caps) << "\n";
+    }
+    std::vector<fc::SkillRecord> hits;
+    if (key == "TEXT") hits = lib.SearchText(a.text);
+    else if (key == "--name" || key == "--prefix") hits = lib.FindByName(key == "--name" ? a.name : a.prefix, key == "--prefix");
+    else if (key == "--parameter") hits = lib.WithParameter(a.parameter);
+    else hits = caps ? lib.RunnableOn(*caps) : lib.List();
+    if (caps && !key.empty())
+      std::erase_if(hits, [&](const fc::SkillRecord& r) { return !fc::CanRun(*caps, r.requirements); });
     if (hits.empty()) {
       std::cout << "no skills match\n";
       return kExitOk;
@@ -449,7 +481,10 @@ int main(int argc, char** argv) {
   run->add_option("--trials", trials, "Run N seeded trials and report the success rate")
       ->check(CLI::PositiveNumber);
   run->add_option("--jobs", jobs, "Trials run in parallel")->check(CLI::PositiveNumber);
-  std::string learn_path;
+  std::string learn_path, run_library;
+  run->add_option("--library", run_library,
+                  "Skill library: plans a graph-only folder, records the skills' runs "
+                  "(default: $XDG_DATA_HOME/forcecell/library.db)");
   run->add_option("--learn", learn_path,
                   "Learned search speeds (thesis 4.3): read from FILE when it exists, updated "
                   "with every run's contacts and written back; trials run in order");
@@ -476,11 +511,12 @@ int main(int argc, char** argv) {
   CLI::Option* serve_token = serve->add_option("--token", so.token, "Bearer token every request must carry");
   serve->add_option("--token-file", serve_token_file, "File holding the bearer token")->excludes(serve_token);
 
-  std::string gen_project, gen_out;
+  std::string gen_project, gen_out, gen_library;
   CLI::App* generate = app.add_subcommand(
       "generate", "Generate program.xml, SCXML and SkillSpecification skills and RAPID modules");
   generate->add_option("PROJECT", gen_project, "Project folder (or its project.xml)")->required();
   generate->add_option("--out", gen_out, "Output folder")->required();
+  generate->add_option("--library", gen_library, "Skill library for planning a graph-only folder");
 
   std::string plan_station, plan_out, plan_name, plan_library;
   CLI::App* plan = app.add_subcommand(
@@ -524,8 +560,12 @@ int main(int argc, char** argv) {
   library->add_option("--library", la.path, "Library file (default: $XDG_DATA_HOME/forcecell/library.db)");
   CLI::App* lib_list = library->add_subcommand("list", "Table of the skills (latest versions)");
   lib_list->add_flag("--all", la.all_versions, "Every version");
-  CLI::App* lib_search = library->add_subcommand("search", "Full-text search over names, descriptions, parameters");
+  CLI::App* lib_search = library->add_subcommand(
+      "search", "Search by full text, exact name, name prefix or parameter name (one of them)");
   lib_search->add_option("TEXT", la.text, "FTS5 query (words, \"phrase\", prefix*, AND/OR/NOT)");
+  lib_search->add_option("--name", la.name, "The skill of exactly this name");
+  lib_search->add_option("--prefix", la.prefix, "Skills whose name starts with this");
+  lib_search->add_option("--parameter", la.parameter, "Skills with a parameter of this name");
   lib_search->add_option("--runnable-on", la.station, "Only skills this station.xml can run");
   CLI::App* lib_show = library->add_subcommand("show", "One skill record");
   lib_show->add_option("NAME", la.name, "Skill name")->required();
@@ -560,12 +600,12 @@ int main(int argc, char** argv) {
       const std::string token = service_token_file.empty() ? service_token : fc::ReadTokenFile(service_token_file);
       return RunOnServiceCommand(service_url, token, project, out, seed, trials);
     }
-    if (run->parsed()) return RunCommand(project, out, seed, trials, jobs, learn_path);
+    if (run->parsed()) return RunCommand(project, out, seed, trials, jobs, learn_path, run_library);
     if (serve->parsed()) {
       if (!serve_token_file.empty()) so.token = fc::ReadTokenFile(serve_token_file);
       return fc::ServeUntilSignal(so, std::cout);
     }
-    if (generate->parsed()) return GenerateCommand(gen_project, gen_out);
+    if (generate->parsed()) return GenerateCommand(gen_project, gen_out, gen_library);
     if (plan->parsed()) return PlanCommand(plan_station, plan_out, plan_name, plan_library);
     if (validate->parsed()) return ValidateCommand(skill_file);
     if (render->parsed())

@@ -8,9 +8,12 @@
 //   release, retract                        position-based
 // (thesis 6.2: "position-based operations where parts are in well-defined trays and
 // sensor-based skills for mating"). The skill is the operation's library skill, checked
-// against what the station offers (robot, arms, gripper, force sensing, fixture); an
-// operation without one is an error that lists the skills the station can run (the thesis'
-// implementation also left the choice to the user). Its frames and tools are bound from the
+// against what the station offers (robot, arms, gripper, force sensing, fixture), or, for an
+// operation that names none, chosen from the library: the one-arm skills for the operation's
+// mating= (SkillRecord::matings) that the station can run and whose frames bind, the best
+// proven first (AssemblyPlan::notes says which and what else fits; none fits is an error
+// saying why for each). <param name= value=> sets the skill's typed parameters into its
+// specification (skill_parameters.h). Its frames and tools are bound from the
 // station: the relation's target frame, and a tool at a frame on the held part computed from
 // the grasp (thesis 6.4). Frames the plan needs (above the grasp, the skill's start, the
 // retract) are generated into the station, so the result is an ordinary project folder that
@@ -32,11 +35,13 @@ namespace fc {
 struct AssemblyPlan {
   std::string name;                        // project name
   std::vector<std::string> order;          // operation ids, in execution order
+  std::vector<std::pair<std::string, int>> skill_of;  // per operation in `order`: skill, version
   std::vector<std::string> steps;          // the sequence of operations (thesis Fig. 6.5)
   StationSpec station;                     // the station with the generated frames and tools
   std::string project_xml;                 // program + success criteria (the relations)
   std::vector<std::pair<std::string, std::string>> skill_files;  // skills/<file>, text
   std::vector<std::pair<std::string, int>> skills;              // library name, version used
+  std::vector<std::string> notes;          // skills the planner chose, and the alternatives
 };
 
 // Plans the station's assembly graph; `name` names the project. InputError (file, line and

@@ -1,6 +1,10 @@
 #include "backend/library/default_library.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "station/errors.h"
@@ -29,16 +33,23 @@ SkillLibrary OpenLibrary(const std::string& requested) {
   const std::string path = requested.empty() ? DefaultLibraryPath() : requested;
   const fs::path dir = fs::path(path).parent_path();
   if (!dir.empty()) fs::create_directories(dir);
-  const bool is_new = !fs::exists(path);
-  if (!is_new) return SkillLibrary(path);
+  if (fs::exists(path)) return SkillLibrary(path);
+  // Seeded in a file of its own and linked into place when complete: processes opening a new
+  // library at once (runs in parallel on a fresh machine) see either none or the whole of it.
+  const std::string tmp = path + ".seed-" + std::to_string(::getpid());
   try {
-    SkillLibrary lib(path);
-    lib.ImportFile(DefaultBundlePath());
-    return lib;
+    {
+      SkillLibrary lib(tmp);
+      lib.ImportFile(DefaultBundlePath());
+    }  // closed: the WAL is checkpointed into the file
+    if (::link(tmp.c_str(), path.c_str()) != 0 && errno != EEXIST)
+      throw InputError(path, 0, "", std::string("cannot create the library: ") + std::strerror(errno));
   } catch (...) {
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix);
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(tmp + suffix);
     throw;
   }
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(tmp + suffix);
+  return SkillLibrary(path);
 }
 
 }  // namespace fc

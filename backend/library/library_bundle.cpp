@@ -74,7 +74,7 @@ bool Bool(const Element& e, const char* attr, bool def) {
 
 SkillRecord ParseSkill(const tinyxml2::XMLElement* raw, const std::string& file) {
   const Element e(raw, file, "skill");
-  e.AllowAttributes({"name", "version", "hash"});
+  e.AllowAttributes({"name", "version", "hash", "matings"});
   e.AllowChildren({"description", "requires", "parameter", "specification", "provenance"});
   SkillRecord r;
   r.name = e.String("name");
@@ -82,6 +82,7 @@ SkillRecord ParseSkill(const tinyxml2::XMLElement* raw, const std::string& file)
   const Element se(raw, file, path);
   r.version = Integer(se, "version", 0, true);
   if (r.version < 1) se.Fail("@version", "must be >= 1");
+  r.matings = SplitWords(se.String("matings", ""));
 
   const auto one = [&](const char* name, bool required) -> const tinyxml2::XMLElement* {
     const tinyxml2::XMLElement* c = raw->FirstChildElement(name);
@@ -103,7 +104,7 @@ SkillRecord ParseSkill(const tinyxml2::XMLElement* raw, const std::string& file)
   for (const tinyxml2::XMLElement* p = raw->FirstChildElement("parameter"); p;
        p = p->NextSiblingElement("parameter")) {
     const Element pe(p, file, path + "/parameter");
-    pe.AllowAttributes({"name", "type", "unit", "default", "min", "max", "visibility", "description"});
+    pe.AllowAttributes({"name", "type", "unit", "default", "min", "max", "visibility", "description", "at"});
     SkillParameter sp;
     sp.name = pe.String("name");
     const Element pn(p, file, path + "/parameter[" + sp.name + "]");
@@ -119,6 +120,7 @@ SkillRecord ParseSkill(const tinyxml2::XMLElement* raw, const std::string& file)
       pn.Fail("@visibility", "expected basic or expert, got \"" + vis + "\"");
     sp.expert = vis == "expert";
     sp.description = pn.String("description", "");
+    sp.at = pn.String("at", "");
     r.parameters.push_back(std::move(sp));
   }
 
@@ -164,6 +166,7 @@ std::string WriteBundle(std::vector<SkillRecord> records) {
     Attr(&out, "name", r.name);
     Attr(&out, "version", std::to_string(r.version));
     Attr(&out, "hash", ContentHash(r));
+    if (!r.matings.empty()) Attr(&out, "matings", JoinWords(r.matings));
     out += ">\n";
     if (!r.description.empty()) out += "    <description>" + Escape(r.description, false) + "</description>\n";
     const DeviceRequirements& q = r.requirements;
@@ -184,6 +187,7 @@ std::string WriteBundle(std::vector<SkillRecord> records) {
       if (p.max) Attr(&out, "max", FormatDouble(*p.max));
       Attr(&out, "visibility", p.expert ? "expert" : "basic");
       if (!p.description.empty()) Attr(&out, "description", p.description);
+      if (!p.at.empty()) Attr(&out, "at", p.at);
       out += "/>\n";
     }
     out += "    <specification";

@@ -76,14 +76,20 @@ INSERT INTO skills_fts(rowid, name, description, parameters)
   FROM skills s;
 )sql";
 
+// Assembly matings a skill makes and where each parameter's value goes in the specification.
+constexpr const char* kV3 = R"sql(
+ALTER TABLE skills ADD COLUMN matings TEXT NOT NULL DEFAULT '';
+ALTER TABLE parameters ADD COLUMN at TEXT NOT NULL DEFAULT '';
+)sql";
+
 }  // namespace
 
 const char* LibrarySchemaV1Sql() { return kV1; }
 
 void MigrateLibrary(sql::Database& db) {
   // migrations[i] takes the schema from version i to i + 1.
-  const std::vector<const char*> migrations = {kV1, kV2};
-  static_assert(kLibrarySchemaVersion == 2);
+  const std::vector<const char*> migrations = {kV1, kV2, kV3};
+  static_assert(kLibrarySchemaVersion == 3);
   const int version = db.UserVersion();
   if (version > kLibrarySchemaVersion)
     throw InputError(db.path(), 0, "user_version",

@@ -5,12 +5,14 @@
 //       content hash) and their typed parameters
 //   v2  provenance columns (author, created, runs, successes, mean cycle time, last run),
 //       an FTS5 index over name + description + parameter names, kept by triggers
+//   v3  the matings a skill makes (skills.matings) and where each parameter goes in the
+//       specification (parameters.at)
 
 #include "backend/library/sqlite.h"
 
 namespace fc {
 
-inline constexpr int kLibrarySchemaVersion = 2;
+inline constexpr int kLibrarySchemaVersion = 3;
 
 // The SQL that creates schema v1 from nothing (tests build old databases with it).
 const char* LibrarySchemaV1Sql();

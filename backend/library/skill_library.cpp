@@ -6,6 +6,8 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <unordered_map>
+#include <utility>
 
 #include <unistd.h>
 
@@ -22,7 +24,7 @@ namespace fs = std::filesystem;
 constexpr const char* kColumns =
     "s.id, s.name, s.version, s.description, s.robot_kinds, s.arms, s.grippers, "
     "s.force_sensing, s.needs_fixture, s.format, s.specification, s.content_hash, s.author, "
-    "s.created, s.runs, s.successes, s.mean_cycle_time_s, s.last_run";
+    "s.created, s.runs, s.successes, s.mean_cycle_time_s, s.last_run, s.matings";
 
 // Restricts a query to the latest version of each name.
 constexpr const char* kLatest =
@@ -48,7 +50,102 @@ SkillRecord ReadRow(const sql::Statement& s) {
   r.provenance.successes = static_cast<int>(s.Int(15));
   r.provenance.mean_cycle_time_s = s.Double(16);
   r.provenance.last_run = s.Text(17);
+  r.matings = SplitWords(s.Text(18));
   return r;
+}
+
+// The columns of a parameter row, in the order ReadParameter reads them.
+constexpr const char* kParameterColumns =
+    "name, type, unit, default_value, min_value, max_value, visibility, description, at";
+
+SkillParameter ReadParameter(const sql::Statement& s, const std::string& db_path,
+                             const std::string& skill) {
+  SkillParameter p;
+  p.name = s.Text(0);
+  if (!ParseParameterType(s.Text(1), &p.type))
+    throw InputError(db_path, 0, "parameters.type",
+                     "skill " + skill + ": unknown parameter type \"" + s.Text(1) + "\"");
+  p.unit = s.Text(2);
+  p.default_value = s.Text(3);
+  p.min = s.OptDouble(4);
+  p.max = s.OptDouble(5);
+  p.expert = s.Text(6) == "expert";
+  p.description = s.Text(7);
+  p.at = s.Text(8);
+  return p;
+}
+
+// The parameters of every record, by position, from one scan of the parameters table in row
+// order: for many records cheaper than an index seek (and a sort) per record.
+void LoadAllParameters(sql::Database& db, std::vector<SkillRecord>* records) {
+  std::unordered_map<int64_t, size_t> index;
+  for (size_t i = 0; i < records->size(); ++i) index.emplace((*records)[i].id, i);
+  std::vector<std::vector<std::pair<int64_t, SkillParameter>>> found(records->size());
+  sql::Statement s(db, std::string("SELECT ") + kParameterColumns +
+                           ", skill_id, position FROM parameters NOT INDEXED");
+  while (s.Step()) {
+    const auto it = index.find(s.Int(9));
+    if (it == index.end()) continue;
+    found[it->second].emplace_back(s.Int(10), ReadParameter(s, db.path(), (*records)[it->second].name));
+  }
+  for (size_t i = 0; i < records->size(); ++i) {
+    std::sort(found[i].begin(), found[i].end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<SkillParameter>& out = (*records)[i].parameters;
+    out.clear();
+    for (auto& [position, p] : found[i]) out.push_back(std::move(p));
+  }
+}
+
+// One read snapshot for several statements (a deferred BEGIN; nothing when the connection is
+// inside a transaction already).
+class ReadSnapshot {
+ public:
+  explicit ReadSnapshot(sql::Database& db) : db_(db), own_(sqlite3_get_autocommit(db.handle()) != 0) {
+    if (own_) db_.Exec("BEGIN");
+  }
+  ~ReadSnapshot() {
+    // a read-only transaction: COMMIT cannot lose anything, and fails only when unused
+    if (own_) sqlite3_exec(db_.handle(), "COMMIT", nullptr, nullptr, nullptr);
+  }
+  ReadSnapshot(const ReadSnapshot&) = delete;
+  ReadSnapshot& operator=(const ReadSnapshot&) = delete;
+
+ private:
+  sql::Database& db_;
+  bool own_;
+};
+
+// A WHERE condition on the requirement columns that every record CanRun(station, ...) accepts
+// passes (a superset: CanRun stays the judge, this only spares reading the others). A word
+// list passes when it contains one of the station's words as a substring, or is blank
+// (SplitWords: no words). The station's words are bound as ?1, ?2, ... in `words`.
+std::string RunnablePrefilter(const StationCapabilities& st, std::vector<std::string>* words) {
+  // the characters SplitWords (std::isspace) separates at: space \t \n \v \f \r
+  const std::string blank = "' ' || char(9, 10, 11, 12, 13)";
+  const auto any_of = [&](const char* column, const std::vector<std::string>& station_words) {
+    std::string sql = "(";
+    for (const std::string& w : station_words) {
+      words->push_back(w);
+      sql += "instr(s." + std::string(column) + ", ?" + std::to_string(words->size()) + ") > 0 OR ";
+    }
+    return sql + "trim(s." + column + ", " + blank + ") = '')";
+  };
+  std::string sql = "s.arms <= " + std::to_string(st.arms);
+  sql += " AND " + any_of("robot_kinds", st.robot_kinds);
+  std::vector<std::string> grippers = st.grippers;
+  grippers.push_back("none");
+  sql += " AND " + any_of("grippers", grippers);
+  if (st.force_sensing.empty()) {
+    sql += " AND 0";  // {"any"} needs some sensing; any other list one of the station's
+  } else {
+    std::vector<std::string> sensing = st.force_sensing;
+    sensing.push_back("any");
+    // blank is no match here (CanRun: no alternative met), but kept: a superset is enough
+    sql += " AND " + any_of("force_sensing", sensing);
+  }
+  if (!st.fixture) sql += " AND s.needs_fixture = 0";
+  return sql;
 }
 
 bool IsSqliteFile(const std::string& path) {
@@ -106,7 +203,12 @@ std::string UtcNow() {
   return buf;
 }
 
-SkillLibrary::SkillLibrary(const std::string& path) : db_(path) { MigrateLibrary(db_); }
+SkillLibrary::SkillLibrary(const std::string& path) : db_(path) {
+  MigrateLibrary(db_);
+  // Up to 32 MiB of pages (SQLite's default is 2 MiB): a search that scans a library of
+  // 10,000 skills (10 MB) then finds it in memory instead of reading it again.
+  db_.Exec("PRAGMA cache_size = -32768");
+}
 
 std::vector<SkillRecord> SkillLibrary::Query(const std::string& where_sql,
                                              const std::function<void(sql::Statement&)>& bind,
@@ -115,15 +217,17 @@ std::vector<SkillRecord> SkillLibrary::Query(const std::string& where_sql,
   sql::Statement s(db_, std::string("SELECT ") + kColumns + " FROM skills s " + where_sql + " " +
                             order_sql);
   if (bind) bind(s);
+  sql::Statement params(db_, std::string("SELECT ") + kParameterColumns +
+                                 " FROM parameters WHERE skill_id = ? ORDER BY position");
+  // Parameters are read while `s` is still stepping: one read transaction for the whole
+  // query instead of one (WAL snapshot, file locks, page-cache check) per record.
   std::vector<SkillRecord> out;
   while (s.Step()) {
     SkillRecord r = ReadRow(s);
-    if (!keep || keep(r)) out.push_back(std::move(r));
+    if (keep && !keep(r)) continue;
+    LoadParameters(params, &r);
+    out.push_back(std::move(r));
   }
-  sql::Statement params(db_,
-                        "SELECT name, type, unit, default_value, min_value, max_value, visibility, "
-                        "description FROM parameters WHERE skill_id = ? ORDER BY position");
-  for (SkillRecord& r : out) LoadParameters(params, &r);
   return out;
 }
 
@@ -131,28 +235,15 @@ void SkillLibrary::LoadParameters(sql::Statement& s, SkillRecord* r) {
   s.Reset();
   s.Bind(1, r->id);
   r->parameters.clear();
-  while (s.Step()) {
-    SkillParameter p;
-    p.name = s.Text(0);
-    if (!ParseParameterType(s.Text(1), &p.type))
-      throw InputError(db_.path(), 0, "parameters.type",
-                       "skill " + r->name + ": unknown parameter type \"" + s.Text(1) + "\"");
-    p.unit = s.Text(2);
-    p.default_value = s.Text(3);
-    p.min = s.OptDouble(4);
-    p.max = s.OptDouble(5);
-    p.expert = s.Text(6) == "expert";
-    p.description = s.Text(7);
-    r->parameters.push_back(std::move(p));
-  }
+  while (s.Step()) r->parameters.push_back(ReadParameter(s, db_.path(), r->name));
 }
 
 int64_t SkillLibrary::Insert(const SkillRecord& r) {
   sql::Statement s(db_,
                    "INSERT INTO skills (name, version, description, robot_kinds, arms, grippers, "
                    "force_sensing, needs_fixture, format, specification, content_hash, author, "
-                   "created, runs, successes, mean_cycle_time_s, last_run) VALUES "
-                   "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17)");
+                   "created, runs, successes, mean_cycle_time_s, last_run, matings) VALUES "
+                   "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
   const DeviceRequirements& q = r.requirements;
   s.Bind(1, r.name).Bind(2, r.version).Bind(3, r.description).Bind(4, JoinWords(q.robot_kinds));
   s.Bind(5, q.arms).Bind(6, JoinWords(q.grippers)).Bind(7, JoinWords(q.force_sensing));
@@ -160,18 +251,19 @@ int64_t SkillLibrary::Insert(const SkillRecord& r) {
   s.Bind(11, ContentHash(r)).Bind(12, r.provenance.author).Bind(13, r.provenance.created);
   s.Bind(14, r.provenance.runs).Bind(15, r.provenance.successes);
   s.Bind(16, r.provenance.mean_cycle_time_s).Bind(17, r.provenance.last_run);
+  s.Bind(18, JoinWords(r.matings));
   s.Run();
   const int64_t id = db_.LastInsertRowId();
   sql::Statement p(db_,
                    "INSERT INTO parameters (skill_id, position, name, type, unit, default_value, "
-                   "min_value, max_value, visibility, description) VALUES "
-                   "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
+                   "min_value, max_value, visibility, description, at) VALUES "
+                   "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
   for (size_t i = 0; i < r.parameters.size(); ++i) {
     const SkillParameter& sp = r.parameters[i];
     p.Reset();
     p.Bind(1, id).Bind(2, static_cast<int64_t>(i)).Bind(3, sp.name).Bind(4, ToString(sp.type));
     p.Bind(5, sp.unit).Bind(6, sp.default_value).Bind(7, sp.min).Bind(8, sp.max);
-    p.Bind(9, sp.expert ? "expert" : "basic").Bind(10, sp.description);
+    p.Bind(9, sp.expert ? "expert" : "basic").Bind(10, sp.description).Bind(11, sp.at);
     p.Run();
   }
   return id;
@@ -248,8 +340,49 @@ std::vector<SkillRecord> SkillLibrary::SearchText(const std::string& query) {
 }
 
 std::vector<SkillRecord> SkillLibrary::RunnableOn(const StationCapabilities& station) {
-  return Query(std::string("WHERE ") + kLatest, nullptr, "ORDER BY s.name, s.version",
-               [&](const SkillRecord& r) { return CanRun(station, r.requirements); });
+  std::vector<std::string> words;
+  const std::string prefilter = RunnablePrefilter(station, &words);
+  // NOT INDEXED and sorted here: a scan in row order reads each page once; walking the
+  // (name, version) index for the order seeks a random page per row and thrashes the page
+  // cache of a library larger than it. The parameters in a second scan, same snapshot.
+  ReadSnapshot snapshot(db_);
+  // The latest version of each name that has a version > 1 (any other name has one row):
+  // one pass over the (name, version) index instead of kLatest's subquery per row.
+  std::unordered_map<std::string, int64_t> latest;
+  {
+    sql::Statement v(db_, "SELECT name, max(version) FROM skills WHERE name IN "
+                          "(SELECT name FROM skills WHERE version > 1) GROUP BY name");
+    while (v.Step()) latest.emplace(v.Text(0), v.Int(1));
+  }
+  std::vector<SkillRecord> out;
+  {
+    sql::Statement s(db_, std::string("SELECT ") + kColumns + " FROM skills s NOT INDEXED WHERE " +
+                              prefilter);
+    for (size_t i = 0; i < words.size(); ++i) s.Bind(static_cast<int>(i + 1), words[i]);
+    while (s.Step()) {
+      if (!latest.empty()) {
+        const auto it = latest.find(s.Text(1));
+        if (it != latest.end() && it->second != s.Int(2)) continue;  // an older version
+      }
+      SkillRecord r = ReadRow(s);
+      if (CanRun(station, r.requirements)) out.push_back(std::move(r));
+    }
+  }
+  LoadAllParameters(db_, &out);
+  // an order of indices, then one move per record (sorting records moves each many times)
+  std::vector<size_t> order(out.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return out[a].name != out[b].name ? out[a].name < out[b].name : out[a].version < out[b].version;
+  });
+  std::vector<SkillRecord> sorted;
+  sorted.reserve(out.size());
+  for (size_t i : order) sorted.push_back(std::move(out[i]));
+  return sorted;
+}
+
+std::vector<SkillRecord> SkillLibrary::WithSpecification(const std::string& text) {
+  return Query("WHERE s.specification = ?1", [&](sql::Statement& q) { q.Bind(1, text); });
 }
 
 std::vector<SkillRecord> SkillLibrary::WithParameter(const std::string& parameter) {

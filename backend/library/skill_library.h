@@ -80,6 +80,8 @@ class SkillLibrary {
   std::vector<SkillRecord> RunnableOn(const StationCapabilities& station);
   // Skills with a parameter of that name.
   std::vector<SkillRecord> WithParameter(const std::string& parameter);
+  // Every version whose specification is `text`, character for character.
+  std::vector<SkillRecord> WithSpecification(const std::string& text);
   int CountRecords();
 
   // One run of a pinned version: runs + 1, successes + success, the mean cycle time over

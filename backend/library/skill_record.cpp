@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "backend/library/sha256.h"
+#include "backend/library/skill_parameters.h"
 #include "backend/skills/skill_spec.h"
 #include "backend/skills/state_machine.h"
 #include "station/errors.h"
@@ -53,6 +54,41 @@ std::string OptText(const std::optional<double>& v) { return v ? FormatDouble(*v
 
 }  // namespace
 
+std::string CheckParameterValue(const SkillParameter& p, const std::string& value,
+                                std::vector<double>* numbers) {
+  std::vector<double> values;
+  switch (p.type) {
+    case SkillParameter::Type::kString: break;
+    case SkillParameter::Type::kBool:
+      if (value != "true" && value != "false") return "a bool is true or false (got \"" + value + "\")";
+      break;
+    case SkillParameter::Type::kDouble:
+    case SkillParameter::Type::kInt: {
+      double v = 0;
+      if (!ParseDouble(value, &v)) return "not a number: \"" + value + "\"";
+      if (p.type == SkillParameter::Type::kInt && v != std::floor(v)) return "not an integer: \"" + value + "\"";
+      values.push_back(v);
+      break;
+    }
+    case SkillParameter::Type::kVector3: {
+      const std::vector<std::string> w = SplitWords(value);
+      if (w.size() != 3) return "a vector3 is three numbers (got \"" + value + "\")";
+      for (const std::string& s : w) {
+        double v = 0;
+        if (!ParseDouble(s, &v)) return "not a number: \"" + s + "\"";
+        values.push_back(v);
+      }
+      break;
+    }
+  }
+  for (double v : values) {
+    if (p.min && v < *p.min) return FormatDouble(v) + " is below min " + FormatDouble(*p.min);
+    if (p.max && v > *p.max) return FormatDouble(v) + " is above max " + FormatDouble(*p.max);
+  }
+  if (numbers != nullptr) *numbers = values;
+  return "";
+}
+
 const char* ToString(SkillParameter::Type t) {
   switch (t) {
     case SkillParameter::Type::kDouble: return "double";
@@ -93,9 +129,15 @@ std::string JoinWords(const std::vector<std::string>& words) {
 }
 
 std::vector<std::string> SplitWords(const std::string& s) {
+  // without a stream per call (the hot part of reading many library rows): the words
+  // std::isspace separates in the "C" locale
+  constexpr const char* kSpace = " \t\n\v\f\r";
   std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) out.push_back(w);
+  for (size_t b = s.find_first_not_of(kSpace); b != std::string::npos;) {
+    const size_t e = s.find_first_of(kSpace, b);
+    out.push_back(s.substr(b, e == std::string::npos ? std::string::npos : e - b));
+    b = e == std::string::npos ? e : s.find_first_not_of(kSpace, e);
+  }
   return out;
 }
 
@@ -109,6 +151,8 @@ std::string CanonicalContent(const SkillRecord& r) {
   Field(&c, "grippers", JoinWords(q.grippers));
   Field(&c, "force_sensing", JoinWords(q.force_sensing));
   Field(&c, "fixture", q.fixture ? "true" : "false");
+  // fields added later enter only when set, so records without them keep their hashes
+  if (!r.matings.empty()) Field(&c, "matings", JoinWords(r.matings));
   for (const SkillParameter& p : r.parameters) {
     Field(&c, "parameter", p.name);
     Field(&c, "type", ToString(p.type));
@@ -118,6 +162,7 @@ std::string CanonicalContent(const SkillRecord& r) {
     Field(&c, "max", OptText(p.max));
     Field(&c, "visibility", p.expert ? "expert" : "basic");
     Field(&c, "parameter_description", p.description);
+    if (!p.at.empty()) Field(&c, "at", p.at);
   }
   Field(&c, "format", r.format);
   Field(&c, "specification", r.specification);
@@ -190,6 +235,8 @@ void ValidateRecord(const SkillRecord& r, const std::string& file, int line, int
   for (const std::string& s : q.force_sensing)
     FC_THROW_UNLESS(OneOf(s, kSensing), file, line, where + ": requires/@force_sensing",
                     "unknown force sensing \"" + s + "\" (any, ft_table, ft_wrist, estimated)");
+  for (const std::string& m : r.matings)
+    FC_THROW_UNLESS(IsIdentifier(m), file, line, where + ": @matings", "bad mating kind \"" + m + "\"");
   std::vector<std::string> seen;
   for (const SkillParameter& p : r.parameters) {
     const std::string f = where + ": parameter \"" + p.name + "\"";
@@ -198,49 +245,16 @@ void ValidateRecord(const SkillRecord& r, const std::string& file, int line, int
     seen.push_back(p.name);
     if (p.min && p.max)
       FC_THROW_UNLESS(*p.min <= *p.max, file, line, f + ": min", "min > max");
-    std::vector<double> values;
-    switch (p.type) {
-      case SkillParameter::Type::kString: break;
-      case SkillParameter::Type::kBool:
-        FC_THROW_UNLESS(p.default_value == "true" || p.default_value == "false", file, line,
-                        f + ": default", "a bool is true or false (got \"" + p.default_value + "\")");
-        break;
-      case SkillParameter::Type::kDouble:
-      case SkillParameter::Type::kInt: {
-        double v = 0;
-        FC_THROW_UNLESS(ParseDouble(p.default_value, &v), file, line, f + ": default",
-                        "not a number: \"" + p.default_value + "\"");
-        if (p.type == SkillParameter::Type::kInt)
-          FC_THROW_UNLESS(v == std::floor(v), file, line, f + ": default",
-                          "not an integer: \"" + p.default_value + "\"");
-        values.push_back(v);
-        break;
-      }
-      case SkillParameter::Type::kVector3: {
-        const std::vector<std::string> w = SplitWords(p.default_value);
-        FC_THROW_UNLESS(w.size() == 3, file, line, f + ": default",
-                        "a vector3 is three numbers (got \"" + p.default_value + "\")");
-        for (const std::string& s : w) {
-          double v = 0;
-          FC_THROW_UNLESS(ParseDouble(s, &v), file, line, f + ": default",
-                          "not a number: \"" + s + "\"");
-          values.push_back(v);
-        }
-        break;
-      }
-    }
-    for (double v : values) {
-      FC_THROW_UNLESS(!p.min || v >= *p.min, file, line, f + ": default",
-                      FormatDouble(v) + " is below min " + FormatDouble(*p.min));
-      FC_THROW_UNLESS(!p.max || v <= *p.max, file, line, f + ": default",
-                      FormatDouble(v) + " is above max " + FormatDouble(*p.max));
-    }
+    const std::string why = CheckParameterValue(p, p.default_value);
+    FC_THROW_UNLESS(why.empty(), file, line, f + ": default", why);
   }
   const std::string detected = DetectSpecificationFormat(r.specification);
   FC_THROW_UNLESS(!detected.empty(), file, line, where + ": specification",
                   "neither a <SkillSpecification> nor a <skill> document");
   FC_THROW_UNLESS(detected == r.format, file, line, where + ": specification/@format",
                   "says \"" + r.format + "\" but the text is " + detected);
+  // every parameter's places exist in the specification and hold its default there
+  CheckParameterPlaces(r, file, line);
   if (spec_line <= 0) {
     ValidateSpecification(r.format, r.specification, file + " (" + where + " specification)");
     return;

@@ -37,10 +37,19 @@ struct SkillParameter {
   std::optional<double> min, max;           // range of numbers (each component of vector3)
   bool expert = false;                      // visibility: basic (false) or expert
   std::string description;
+  // Where the value goes in the specification (skill_parameters.h): paths like
+  // "state[down]/velocity[z]/@value" or "Action[z-search]/Direction/searchVelocity",
+  // space-separated when one value goes to several places. Empty: the parameter is set by the
+  // project's bindings (a frame) and cannot be set by value.
+  std::string at;
 
   bool operator==(const SkillParameter&) const = default;
 };
 const char* ToString(SkillParameter::Type t);
+// "" when `value` is a value of p's type within its range, else why not; its numbers (one,
+// three for a vector3, none for a string or bool) into `numbers` when given.
+std::string CheckParameterValue(const SkillParameter& p, const std::string& value,
+                                std::vector<double>* numbers = nullptr);
 // false when `s` names no type.
 bool ParseParameterType(const std::string& s, SkillParameter::Type* t);
 
@@ -61,6 +70,10 @@ struct SkillRecord {
   int version = 0;                          // 1, 2, ...; 0: not stored yet
   std::string description;
   DeviceRequirements requirements;
+  // The kinds of mating the skill makes (the assembly planner chooses a skill for an
+  // operation's mating= by them): words such as fixture_corner, snap_fit, peg_in_hole, screw,
+  // place, shield_can. Empty: not an assembly skill (a building block, a check).
+  std::vector<std::string> matings;
   std::vector<SkillParameter> parameters;
   std::string format;                       // kFormatSkillSpecification | kFormatForcecellSkill
   std::string specification;                // the skill file's text

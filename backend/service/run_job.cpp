@@ -98,6 +98,7 @@ RunJobResult RunJob(const Project& project, const std::string& out, const RunJob
     }
     const ReportFiles f = WriteRunReport(project, r, out);
     if (learn) SaveLearning(learning, opt.learn_path);
+    if (opt.runs_done) opt.runs_done({r});
     log << project.name << " seed " << opt.seed << ": " << r.outcome << ", cycle time "
         << r.cycle_time_s << " s, peak F/T force " << r.peak_contact_force << " N\n";
     for (const CriterionResult& c : r.criteria)
@@ -151,6 +152,7 @@ RunJobResult RunJob(const Project& project, const std::string& out, const RunJob
     result.outcome = "cancelled";
     return result;
   }
+  if (opt.runs_done) opt.runs_done(runs);
   const TrialsSummary s = SummarizeTrials(runs);
   std::vector<HtmlImage> extra;
   if (learn) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/skills/executor.h"
 #include "backend/skills/program.h"
 
 namespace fc {
@@ -25,6 +26,9 @@ struct RunJobOptions {
   // Trials finished so far: once with 0 before the first, then after each trial.
   std::function<void(int done, int total)> trial_done;
   std::ostream* log = nullptr;  // the CLI's summary lines; nullptr: silent
+  // The job's runs once they are all done (seed order; not for a cancelled job), in the
+  // calling thread: the skill library records its skills' provenance from them.
+  std::function<void(const std::vector<RunResult>& runs)> runs_done;
 };
 
 struct RunJobResult {

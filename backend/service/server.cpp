@@ -1,3 +1,4 @@
+#include "backend/service/project_source.h"
 #include "backend/service/server.h"
 
 #include <QCoreApplication>
@@ -28,6 +29,7 @@
 #include "backend/library/default_library.h"
 #include "backend/library/library_bundle.h"
 #include "backend/library/skill_library.h"
+#include "backend/library/station_capabilities.h"
 #include "backend/service/jobs.h"
 #include "backend/service/plot.h"
 #include "backend/service/routes.h"
@@ -326,6 +328,10 @@ class Server::Impl {
   void SaveProjectsLocked() const;
   std::string ProjectsFile() const { return (fs::path(o_.data_dir) / "projects.json").string(); }
   void RunJobOnWorker(JobRecord* job, const JobContext& ctx) const;
+  // `path`, or a graph-only folder planned into `dir` with the HTTP thread's library.
+  std::string PlannedProject(const std::string& path, const std::string& dir) {
+    return PlanIfGraphOnly(path, *library_, dir).path;
+  }
   void JobFinished(const JobRecord& job);
 };
 
@@ -492,8 +498,10 @@ Reply Server::Impl::AddProject(const QHttpServerRequest& req) {
   const std::string given = RequiredString(body, "path");
   std::error_code ec;
   const std::string path = fs::weakly_canonical(fs::absolute(given), ec).string();
-  // Validates the whole project (station, skills, program); its InputError names file and field.
-  const Project project = LoadProject(ec ? given : path);
+  // Validates the whole project (station, skills, program; a graph-only folder is planned);
+  // its InputError names file and field.
+  const Project project = LoadProject(PlannedProject(ec ? given : path, (fs::path(o_.data_dir) / "planned" /
+                                                                         Slug(fs::path(path).filename().string())).string()));
   std::lock_guard<std::mutex> lock(projects_mutex_);
   for (ProjectEntry& p : projects_)
     if (p.path == path) {
@@ -542,7 +550,9 @@ Reply Server::Impl::Generate(const QHttpServerRequest& req) {
     path = it->path;
   }
   json files = json::object();
-  for (const codegen::GeneratedFile& f : codegen::GenerateCode(LoadProject(path))) files[f.path] = f.content;
+  const std::string planned = (fs::path(o_.data_dir) / "planned" / project_id).string();
+  for (const codegen::GeneratedFile& f : codegen::GenerateCode(LoadProject(PlannedProject(path, planned))))
+    files[f.path] = f.content;
   return JsonReply({{"project", project_id}, {"files", files}});
 }
 
@@ -604,7 +614,10 @@ Reply Server::Impl::RunFile(const std::string& id, const std::string& name) {
 }
 
 void Server::Impl::RunJobOnWorker(JobRecord* job, const JobContext& ctx) const {
-  const Project project = LoadProject(job->project_path);
+  // the worker's own connection to the library (the HTTP thread has one; WAL lets both in)
+  SkillLibrary library = OpenLibrary(o_.library_path);
+  const Project project =
+      LoadProject(PlanIfGraphOnly(job->project_path, library, (fs::path(ctx.dir) / "planned").string()).path);
   RunJobOptions o;
   o.seed = job->seed;
   o.trials = job->trials;
@@ -618,6 +631,13 @@ void Server::Impl::RunJobOnWorker(JobRecord* job, const JobContext& ctx) const {
     }
     last = t;
     return ctx.progress(base + t);
+  };
+  o.runs_done = [&](const std::vector<RunResult>& runs) {
+    try {
+      RecordProvenance(library, project, runs);
+    } catch (const std::exception&) {
+      // the run stands; only the skills' record of it is lost
+    }
   };
   const RunJobResult r = RunJob(project, ctx.dir, o);
   job->outcome = r.outcome;
@@ -642,19 +662,56 @@ void Server::Impl::JobFinished(const JobRecord& job) {
 
 // ---- library -------------------------------------------------------------------------------
 
+// GET /library/skills: everything (all=true: every version), or one search: q (full text),
+// name (exact), prefix, parameter (has one of that name), runnable_on (a project's station).
 Reply Server::Impl::ListSkills(const QHttpServerRequest& req) {
   const QUrlQuery q = req.query();
   const std::string text = q.queryItemValue("q", QUrl::FullyDecoded).toStdString();
   const bool all = q.queryItemValue("all") == "true";
+  // the one search key given; an empty q is no search (as before), an empty other key a 400
+  std::string key, value;
+  for (const char* k : {"q", "name", "prefix", "parameter", "runnable_on"}) {
+    if (!q.hasQueryItem(k)) continue;
+    const std::string v = q.queryItemValue(k, QUrl::FullyDecoded).toStdString();
+    if (v.empty()) {
+      if (std::string(k) == "q") continue;
+      throw HttpError{400, std::string(k) + ": must not be empty", k};
+    }
+    if (!key.empty())
+      throw HttpError{400, std::string(k) + ": give one of q, name, prefix, parameter, runnable_on (got " +
+                               key + " and " + k + ")", k};
+    key = k;
+    value = v;
+  }
   std::vector<SkillRecord> records;
-  if (text.empty()) {
+  if (key.empty()) {
     records = library_->List(all);
-  } else {
+  } else if (key == "q") {
     try {
       records = library_->SearchText(text);
     } catch (const InputError& e) {
       throw HttpError{400, std::string("q: ") + e.what(), "q"};
     }
+  } else if (key == "name" || key == "prefix") {
+    records = library_->FindByName(value, key == "prefix");
+  } else if (key == "parameter") {
+    records = library_->WithParameter(value);
+  } else {
+    std::string path;
+    {
+      std::lock_guard<std::mutex> lock(projects_mutex_);
+      const auto it = std::find_if(projects_.begin(), projects_.end(),
+                                   [&](const ProjectEntry& p) { return p.id == value; });
+      if (it == projects_.end())
+        throw HttpError{400, "runnable_on: no project \"" + value + "\" (register it with POST /projects)",
+                        "runnable_on"};
+      path = it->path;
+    }
+    // a graph-only folder has no project.xml to load, only its station
+    const StationSpec station = IsGraphOnlyFolder(path)
+                                    ? LoadStationSpec((fs::path(path) / "station.xml").string())
+                                    : LoadProject(path).station.spec;
+    records = library_->RunnableOn(DeriveCapabilities(station));
   }
   json list = json::array();
   for (const SkillRecord& r : records) list.push_back(ToJson(r, false));

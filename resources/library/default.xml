@@ -4,11 +4,11 @@
   <skill name="align_box" version="1">
     <description>Align the held yellow case against its fixture (thesis 3.3, "Aligning the box after screwing", simplified to the search and push phases): lower it onto the pocket floor, push it in -x against the wall with a light downward force. Used by projects/estop-red-button.</description>
     <requires robots="yumi" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="down_speed" type="double" unit="mm/s" default="-5" min="-20" max="-1" visibility="basic" description="search speed onto the pocket floor (state down)"/>
-    <parameter name="floor_threshold" type="double" unit="N" default="2" min="0.5" max="10" visibility="basic" description="contact force that ends the downward search"/>
-    <parameter name="push_speed" type="double" unit="mm/s" default="-5" min="-20" max="-1" visibility="basic" description="search speed toward the -x wall (state push)"/>
-    <parameter name="wall_threshold" type="double" unit="N" default="2.5" min="0.5" max="10" visibility="basic" description="contact force that ends the push"/>
-    <parameter name="press_force" type="double" unit="N" default="1" min="0" max="5" visibility="expert" description="downward force kept while pushing"/>
+    <parameter name="down_speed" type="double" unit="mm/s" default="-5" min="-20" max="-1" visibility="basic" description="search speed onto the pocket floor (state down)" at="state[down]/velocity[z]/@value"/>
+    <parameter name="floor_threshold" type="double" unit="N" default="2" min="0.5" max="10" visibility="basic" description="contact force that ends the downward search" at="state[down]/transition/force[z]/@ge"/>
+    <parameter name="push_speed" type="double" unit="mm/s" default="-5" min="-20" max="-1" visibility="basic" description="search speed toward the -x wall (state push)" at="state[push]/velocity[x]/@value"/>
+    <parameter name="wall_threshold" type="double" unit="N" default="2.5" min="0.5" max="10" visibility="basic" description="contact force that ends the push" at="state[push]/transition/force[x]/@ge"/>
+    <parameter name="press_force" type="double" unit="N" default="1" min="0" max="5" visibility="expert" description="downward force kept while pushing" at="state[push]/force[z]/@value"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- Align the case against its fixture (thesis 3.3): lower it onto the pocket floor, then
      slide it in -x until it meets the wall, keeping a light downward force. f1: the pocket's
@@ -36,15 +36,15 @@
 ]]></specification>
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
-  <skill name="box_in_fixture" version="1">
+  <skill name="box_in_fixture" version="1" matings="fixture_corner">
     <description>Put a box in a fixture by three guarded search motions (thesis 3.3, "Putting a box in a fixture", the thesis 6.4 listing): z until contact with the fixture, then y and x pressing it down and into the corner. Used by projects/box-in-fixture.</description>
     <requires robots="yumi" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="z_search_speed" type="double" unit="mm/s" default="-30" min="-100" max="-1" visibility="basic" description="z-search speed (Action z-search)"/>
-    <parameter name="y_search_speed" type="double" unit="mm/s" default="-40" min="-100" max="-1" visibility="basic" description="y-search speed (Action y-search)"/>
-    <parameter name="x_search_speed" type="double" unit="mm/s" default="40" min="1" max="100" visibility="basic" description="x-search speed (Action x-search)"/>
-    <parameter name="contact_threshold" type="double" unit="N" default="3" min="0.5" max="20" visibility="basic" description="contact force ending the z- and y-searches"/>
-    <parameter name="press_force" type="double" unit="N" default="3" min="0" max="10" visibility="expert" description="force into the fixture kept during the later searches"/>
-    <parameter name="fixture_corner" type="vector3" unit="mm" default="420 10 38" visibility="expert" description="f1, the fixture inner corner in the robot base (bound by the project)"/>
+    <parameter name="z_search_speed" type="double" unit="mm/s" default="-30" min="-100" max="-1" visibility="basic" description="z-search speed (Action z-search)" at="Action[z-search]/Direction/searchVelocity"/>
+    <parameter name="y_search_speed" type="double" unit="mm/s" default="-40" min="-100" max="-1" visibility="basic" description="y-search speed (Action y-search)" at="Action[y-search]/Direction/searchVelocity"/>
+    <parameter name="x_search_speed" type="double" unit="mm/s" default="40" min="1" max="100" visibility="basic" description="x-search speed (Action x-search)" at="Action[x-search]/Direction/searchVelocity"/>
+    <parameter name="contact_threshold" type="double" unit="N" default="3" min="0.5" max="20" visibility="basic" description="contact force ending the z- and y-searches" at="Action[z-search]/Direction/threshold Action[y-search]/Direction/threshold"/>
+    <parameter name="press_force" type="double" unit="N" default="3" min="0" max="10" visibility="expert" description="force down into the fixture (f1 z) kept during the y-search (Action y-search)" at="Action[y-search]/Constraint/value"/>
+    <parameter name="fixture_corner" type="vector3" unit="mm" default="420 10 38" visibility="expert" description="f1, the fixture inner corner in the robot base (set by the project's frame binding)"/>
     <specification format="skill_specification"><![CDATA[<?xml version="1.0"?>
 <!-- The thesis 6.4 listing (box into fixture) with this station's numbers: f1 at the
      fixture's inner corner, tool1 the gripper TCP. project.xml binds both to the station
@@ -122,10 +122,10 @@
   <skill name="check_orientation" version="1">
     <description>Check whether the yellow case must be turned 180 degrees (thesis 3.3, "Check orientation of yellow case", Fig. 3.18): set the case down on the fixture's grooved plate until the sensor feels it, then slide it in +y pressing lightly; a force against the slide means the peg is at the corner with the largest x and y (the skill ends in state peg-at-max), a free 8 mm means the smallest (peg-at-min). Runs in projects/check-orientation-yumi.</description>
     <requires robots="yumi" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="set_down_speed" type="double" unit="mm/s" default="10" min="2" max="30" visibility="basic" description="speed of the search down onto the plate"/>
-    <parameter name="slide_speed" type="double" unit="mm/s" default="8" min="2" max="20" visibility="basic" description="speed of the +y slide"/>
-    <parameter name="probe_distance" type="double" unit="mm" default="8" min="2" max="20" visibility="basic" description="travel without a force that means the peg is at the smallest corner"/>
-    <parameter name="contact_threshold" type="double" unit="N" default="3" min="1" max="10" visibility="expert" description="force against the slide that means the peg met the groove's end"/>
+    <parameter name="set_down_speed" type="double" unit="mm/s" default="-10" min="-30" max="-2" visibility="basic" description="speed of the search down onto the plate (f1 z, negative: down)" at="state[set-down]/velocity[z]/@value"/>
+    <parameter name="slide_speed" type="double" unit="mm/s" default="8" min="2" max="20" visibility="basic" description="speed of the +y slide" at="state[slide]/velocity[y]/@value"/>
+    <parameter name="probe_distance" type="double" unit="mm" default="8" min="2" max="20" visibility="basic" description="travel without a force that means the peg is at the smallest corner" at="state[slide]/transition[2]/travel[y]/@ge"/>
+    <parameter name="contact_threshold" type="double" unit="N" default="-3" min="-10" max="-1" visibility="expert" description="force against the slide (f1 y, robot side: negative) that means the peg met the groove's end" at="state[slide]/transition[1]/force[y]/@le"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- Check orientation (thesis 3.3): set the case down on the plate until the sensor feels it,
      then, pressing lightly, slide it in +y. The groove under the peg's +x place ends 5 mm
@@ -163,9 +163,9 @@
   <skill name="estimate_grasp" version="1">
     <description>Resolve the grasp offset of a held part by turning it about a force-controlled edge contact while a Kalman filter estimates the offset (thesis 4.3-4.4, (4.2)-(4.12)). Used by projects/grasp-estimation-irb140.</description>
     <requires robots="irb140" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="z_force" type="double" unit="N" default="5" min="1" max="15" visibility="basic" description="force on the plate while turning (thesis 4.4: 5 N)"/>
-    <parameter name="y_force" type="double" unit="N" default="3" min="1" max="15" visibility="basic" description="force against the step while turning (thesis 4.4: 3 N)"/>
-    <parameter name="turn_speed" type="double" unit="deg/s" default="10" min="1" max="30" visibility="expert" description="rotation speed about the f2 x-axis"/>
+    <parameter name="z_force" type="double" unit="N" default="5" min="1" max="15" visibility="basic" description="force on the plate while turning (thesis 4.4: 5 N)" at="state[rotate]/force[z]/@value"/>
+    <parameter name="y_force" type="double" unit="N" default="-3" min="-15" max="-1" visibility="basic" description="force against the step while turning (thesis 4.4: 3 N; f1 y, robot side: negative)" at="state[rotate]/force[y]/@value"/>
+    <parameter name="turn_speed" type="double" unit="deg/s" default="10" min="1" max="30" visibility="expert" description="rotation speed about the f2 x-axis" at="state[rotate]/velocity[rx]/@value"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- Grasp-offset estimation as in thesis 4.4: a z-search to the plate, a y-search to the step
      keeping the z contact, then a rotation in psi about the f2 x-axis with both contacts force
@@ -212,9 +212,9 @@
   <skill name="guarded_motion" version="1">
     <description>A guarded motion (thesis 3.2): move along -z at constant speed until the contact force reaches a threshold. Every search in the other skills is one; no stock project runs it on its own.</description>
     <requires arms="1" force_sensing="any" fixture="false"/>
-    <parameter name="search_speed" type="double" unit="mm/s" default="-10" min="-50" max="-1" visibility="basic" description="speed along f1 z"/>
-    <parameter name="contact_threshold" type="double" unit="N" default="3" min="0.5" max="20" visibility="basic" description="contact force that ends the search"/>
-    <parameter name="timeout" type="double" unit="s" default="5" min="0.5" max="30" visibility="expert" description="time without contact after which the skill fails"/>
+    <parameter name="search_speed" type="double" unit="mm/s" default="-10" min="-50" max="-1" visibility="basic" description="speed along f1 z" at="state[search]/velocity[z]/@value"/>
+    <parameter name="contact_threshold" type="double" unit="N" default="3" min="0.5" max="20" visibility="basic" description="contact force that ends the search" at="state[search]/transition/force[z]/@ge"/>
+    <parameter name="timeout" type="double" unit="s" default="5" min="0.5" max="30" visibility="expert" description="time without contact after which the skill fails" at="state[search]/@timeout"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- The guarded motion of thesis 3.2: move along -z of f1 at a constant speed until the
      contact force reaches the threshold, then let go of the force before handing over.
@@ -240,10 +240,10 @@
   <skill name="lift_turn_store" version="1">
     <description>Lift the yellow case with the red button with both arms, one arm held relative to the other, turn it and set it down in the intermediate storage until the plate sensor feels it (thesis 3.3, "Turning of red button and yellow case"). Used by projects/estop-red-button.</description>
     <requires robots="yumi" arms="2" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="lift_height" type="double" unit="mm" default="30" min="5" max="100" visibility="basic" description="lift before turning"/>
-    <parameter name="turn_angle" type="double" unit="deg" default="20" min="0" max="90" visibility="basic" description="turn about the vertical"/>
-    <parameter name="carry_distance" type="double" unit="mm" default="100" min="0" max="300" visibility="basic" description="carry toward the robot to the storage"/>
-    <parameter name="set_down_threshold" type="double" unit="N" default="2" min="0.5" max="10" visibility="basic" description="plate force that ends the set-down"/>
+    <parameter name="lift_height" type="double" unit="mm" default="30" min="5" max="100" visibility="basic" description="lift before turning" at="state[lift]/transition/travel[z]/@ge"/>
+    <parameter name="turn_angle" type="double" unit="deg" default="20" min="0" max="90" visibility="basic" description="turn about the vertical" at="state[turn]/transition/travel[rz]/@ge"/>
+    <parameter name="carry_distance" type="double" unit="mm" default="-100" min="-300" max="0" visibility="basic" description="carry toward the robot to the storage (travel in w x, negative: toward the robot)" at="state[carry]/transition/travel[x]/@le"/>
+    <parameter name="set_down_threshold" type="double" unit="N" default="2" min="0.5" max="10" visibility="basic" description="plate force that ends the set-down" at="state[set-down]/transition/force[z]/@ge"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- Lift the yellow case with the red button in it with both arms (thesis 3.3, "Lift red button
      and yellow case and turn them around"; "Put in intermediate storage"): chain a carries the
@@ -281,14 +281,13 @@
 ]]></specification>
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
-  <skill name="peg_in_hole" version="1">
+  <skill name="peg_in_hole" version="1" matings="peg_in_hole">
     <description>Peg-in-hole with a tilted approach (thesis 3.3, Fig. 3.15, the red button into the yellow case): contact with the surface, slide until the tilted peg drops into the hole, turn upright toward a target quaternion with light forces keeping the contacts, push to the bottom. Used by projects/peg-in-hole-yumi and projects/estop-red-button.</description>
     <requires robots="yumi" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="approach_tilt" type="double" unit="deg" default="10" min="0" max="30" visibility="basic" description="tilt of the peg about x at the start (set by the program before the skill)"/>
-    <parameter name="z_search_speed" type="double" unit="mm/s" default="-8" min="-30" max="-1" visibility="basic" description="search speed onto the surface"/>
-    <parameter name="y_search_speed" type="double" unit="mm/s" default="4" min="1" max="20" visibility="basic" description="slide speed toward the hole"/>
-    <parameter name="insert_threshold" type="double" unit="N" default="5" min="1" max="20" visibility="basic" description="force at the hole bottom that ends the insertion"/>
-    <parameter name="upright_speed" type="double" unit="rad/s" default="0.3" min="0.05" max="1" visibility="expert" description="largest turning speed toward upright"/>
+    <parameter name="z_search_speed" type="double" unit="mm/s" default="-8" min="-30" max="-1" visibility="basic" description="search speed onto the surface" at="state[z-search]/velocity[z]/@value"/>
+    <parameter name="y_search_speed" type="double" unit="mm/s" default="4" min="1" max="20" visibility="basic" description="slide speed toward the hole" at="state[y-search]/velocity[y]/@value"/>
+    <parameter name="insert_threshold" type="double" unit="N" default="5" min="1" max="20" visibility="basic" description="force at the hole bottom that ends the insertion" at="state[insert]/transition/force[z]/@ge"/>
+    <parameter name="upright_speed" type="double" unit="rad/s" default="0.3" min="0.05" max="1" visibility="expert" description="largest turning speed toward upright" at="state[upright]/orientation/@w_max"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- Tilted peg-in-hole (thesis 3.3, the red button). f1: the hole's centre at the surface,
      f2: the centre of the button's bottom face. The button starts tilted 10 degrees about x
@@ -337,16 +336,17 @@
 ]]></specification>
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
-  <skill name="screw_nut" version="1">
+  <skill name="screw_nut" version="1" matings="screw">
     <description>Screw a nut onto a thread with two arms (thesis 3.3, Fig. 3.14), forces estimated from the motor torques: put it on by a search along the thread, retried from shifted positions when it lands on the bolt's end; centre it; screw half a turn per grip (YuMi's joint 7 turns +-168.5 degrees), release, turn back, grip again; a side force from the third revolution on, or four revolutions, end it, an earlier side force is a bad grip (release, move apart, grip again). Runs in projects/screw-nut-yumi.</description>
     <requires robots="yumi" arms="2" grippers="parallel" force_sensing="estimated ft_wrist" fixture="false"/>
-    <parameter name="put_on_speed" type="double" unit="mm/s" default="4" min="1" max="10" visibility="basic" description="search speed down the thread axis"/>
-    <parameter name="contact_threshold" type="double" unit="N" default="8" min="5" max="20" visibility="basic" description="estimated force that ends the put-on search (the estimate's error is some newtons)"/>
-    <parameter name="on_thread_depth" type="double" unit="mm" default="9.3" min="8" max="12" visibility="expert" description="travel at contact that means the nut went over the pilot"/>
-    <parameter name="turn_speed" type="double" unit="deg/s" default="120" min="30" max="180" visibility="basic" description="screwing speed"/>
-    <parameter name="side_force_limit" type="double" unit="N" default="30" min="10" max="50" visibility="basic" description="side force meaning a lost or bad grip"/>
-    <parameter name="max_halfturns" type="int" default="8" min="2" max="12" visibility="basic" description="half turns after which the nut is taken as tight (four revolutions)"/>
-    <parameter name="max_misses" type="int" default="4" min="1" max="10" visibility="expert" description="misses of the thread before the skill fails"/>
+    <parameter name="put_on_speed" type="double" unit="mm/s" default="4" min="1" max="10" visibility="basic" description="search speed down the thread axis" at="state[put-on]/velocity[z]/@value"/>
+    <parameter name="contact_threshold" type="double" unit="N" default="-8" min="-20" max="-5" visibility="basic" description="estimated force that ends the put-on search (f1 z, robot side: negative; the estimate's error is some newtons)" at="state[put-on]/transition[1]/all/force[z]/@le state[put-on]/transition[2]/all/force[z]/@le state[put-on]/transition[3]/force[z]/@le"/>
+    <parameter name="on_thread_depth" type="double" unit="mm" default="9.3" min="8" max="12" visibility="expert" description="travel at contact that means the nut went over the pilot" at="state[put-on]/transition[1]/all/position[z]/@ge"/>
+    <parameter name="turn_speed" type="double" unit="deg/s" default="120" min="30" max="180" visibility="basic" description="screwing speed" at="state[screw]/velocity[rz]/@value"/>
+    <parameter name="side_force_limit" type="double" unit="N" default="30" min="10" max="50" visibility="basic" description="side force in +x and +y (state screw) meaning a lost or bad grip; side_force_limit_neg sets -x and -y" at="state[screw]/transition[1]/all/any/force[1]/@ge state[screw]/transition[1]/all/any/force[3]/@ge state[screw]/transition[2]/any/force[1]/@ge state[screw]/transition[2]/any/force[3]/@ge"/>
+    <parameter name="side_force_limit_neg" type="double" unit="N" default="-30" min="-50" max="-10" visibility="basic" description="side force in -x and -y (state screw) meaning a lost or bad grip" at="state[screw]/transition[1]/all/any/force[2]/@le state[screw]/transition[1]/all/any/force[4]/@le state[screw]/transition[2]/any/force[2]/@le state[screw]/transition[2]/any/force[4]/@le"/>
+    <parameter name="max_halfturns" type="int" default="8" min="2" max="12" visibility="basic" description="half turns after which the nut is taken as tight (four revolutions)" at="state[regrip]/transition[1]/counter[halfturns]/@ge"/>
+    <parameter name="max_misses" type="int" default="4" min="1" max="10" visibility="expert" description="misses of the thread before the skill fails" at="state[put-on]/transition[2]/all/counter[misses]/@ge"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- Nut screwing (thesis 3.3, Fig. 3.14) with two kinematic chains: chain a is the nut (f2,
      on the left gripper) relative to where it starts over the thread (f1, on the right
@@ -501,13 +501,13 @@
 ]]></specification>
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
-  <skill name="shieldcan" version="1">
+  <skill name="shieldcan" version="1" matings="shield_can">
     <description>Press a shield can onto its PCB socket (thesis 3.4): guarded searches with the tilted can find the socket corner (with a lift-and-retry recovery when the can rides over the wall), turn the can down around the corner, press it on. The thesis used a vacuum gripper; projects/shieldcan runs it with the YuMi fingers.</description>
     <requires robots="yumi" arms="1" grippers="parallel vacuum" force_sensing="ft_table" fixture="true"/>
-    <parameter name="press_force" type="double" unit="N" default="0.8" min="0.2" max="3" visibility="basic" description="light pressing force during the searches"/>
-    <parameter name="wall_threshold" type="double" unit="N" default="0.9" min="0.3" max="5" visibility="basic" description="force meeting the socket wall (below the 1 N at which the can climbs it)"/>
-    <parameter name="retries" type="int" default="2" min="0" max="5" visibility="expert" description="lift-and-retry loops before the skill fails"/>
-    <parameter name="press_on_threshold" type="double" unit="N" default="8" min="2" max="20" visibility="basic" description="force that ends the final press"/>
+    <parameter name="press_force" type="double" unit="N" default="0.8" min="0.2" max="3" visibility="basic" description="light pressing force (f1 z) during the y-, x- and corner-searches and the rotation" at="state[y-search]/force[z]/@value state[x-search]/force[z]/@value state[corner-search]/force[z]/@value state[rotate]/force[z]/@value"/>
+    <parameter name="wall_threshold" type="double" unit="N" default="-0.9" min="-5" max="-0.3" visibility="basic" description="force meeting the socket's -y wall in the y-search (f1 y, robot side: negative; below the 1 N at which the can climbs it)" at="state[y-search]/transition[1]/force[y]/@le"/>
+    <parameter name="retries" type="int" default="2" min="0" max="5" visibility="expert" description="lift-and-retry loops before the skill fails" at="state[y-search]/transition[2]/all/counter[retries]/@ge"/>
+    <parameter name="press_on_threshold" type="double" unit="N" default="8" min="2" max="20" visibility="basic" description="force that ends the final press" at="state[press]/transition/force[z]/@ge"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- The shield-can strategy of thesis 3.4 (steps 3-8), YuMi. f1: the socket's (+x, -y) outer
      corner at the PCB surface; f2: the can's (+x, -y) inner corner at its rim. The can starts
@@ -596,13 +596,13 @@
 ]]></specification>
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
-  <skill name="snapfit" version="1">
+  <skill name="snapfit" version="1" matings="snap_fit">
     <description>The seven-state snapfit of thesis Fig. 3.4/3.5: contact in front of the slot, searches for the slot keeping the contact, rotation about the contact until the other end finds the lips, push home through the snap. Used by projects/snapfit-yumi (table F/T sensor).</description>
     <requires robots="yumi" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
-    <parameter name="contact_speed" type="double" unit="mm/s" default="-10" min="-30" max="-1" visibility="basic" description="search speed onto the box"/>
-    <parameter name="slot_speed" type="double" unit="mm/s" default="20" min="1" max="50" visibility="basic" description="slide speed into the slot"/>
-    <parameter name="snap_force" type="double" unit="N" default="14" min="5" max="30" visibility="basic" description="pushing force through the snap"/>
-    <parameter name="rotate_speed" type="double" unit="deg/s" default="20" min="5" max="60" visibility="expert" description="rotation about the contact"/>
+    <parameter name="contact_speed" type="double" unit="mm/s" default="-10" min="-30" max="-1" visibility="basic" description="search speed onto the box" at="state[contact]/velocity[z]/@value"/>
+    <parameter name="slot_speed" type="double" unit="mm/s" default="20" min="1" max="50" visibility="basic" description="slide speed into the slot" at="state[y-search]/velocity[y]/@value"/>
+    <parameter name="snap_force" type="double" unit="N" default="14" min="5" max="30" visibility="basic" description="pushing force through the snap" at="state[snap]/force[z]/@value"/>
+    <parameter name="rotate_speed" type="double" unit="deg/s" default="20" min="5" max="60" visibility="expert" description="rotation about the contact" at="state[rotate]/velocity[rx]/@value"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- The seven-state snapfit of thesis Fig. 3.4/3.5 in forcecell's <skill> format. f1 is the
      slot's near end at the top surface (x across, y along the slot, z up), f2 the switch's
@@ -690,11 +690,11 @@
 ]]></specification>
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
-  <skill name="snapfit_irb140" version="1">
+  <skill name="snapfit_irb140" version="1" matings="snap_fit">
     <description>The snapfit of thesis Fig. 3.4/3.5 tuned for the IRB140 with a wrist F/T sensor (thesis 3.5): slower searches so that contacts build up the same forces on the heavier, stiffer arm. Used by projects/snapfit-irb140.</description>
     <requires robots="irb140" arms="1" grippers="parallel" force_sensing="ft_wrist" fixture="true"/>
-    <parameter name="contact_speed" type="double" unit="mm/s" default="-4" min="-30" max="-1" visibility="basic" description="search speed onto the box"/>
-    <parameter name="snap_force" type="double" unit="N" default="14" min="5" max="30" visibility="basic" description="pushing force through the snap"/>
+    <parameter name="contact_speed" type="double" unit="mm/s" default="-4" min="-30" max="-1" visibility="basic" description="search speed onto the box" at="state[contact]/velocity[z]/@value"/>
+    <parameter name="snap_force" type="double" unit="N" default="14" min="5" max="30" visibility="basic" description="pushing force through the snap" at="state[snap]/force[z]/@value"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- The seven-state snapfit of thesis Fig. 3.4/3.5 in forcecell's <skill> format, for the
      IRB140: the searches are slower than on YuMi (projects/snapfit-yumi) so that contacts

@@ -364,6 +364,65 @@ TEST_F(AssemblyDocksTest, AddActionsHaveShortcutsAndTheDialogsConvertUnits) {
   EXPECT_EQ(w->document()->model()->FindFixture("box_tray"), nullptr) << w->status_message().toStdString();
 }
 
+TEST_F(AssemblyDocksTest, SequenceDockSetsTheStepsSkillParameters) {
+  SequencePanel* s = w->sequence();
+  s->generate_action()->trigger();
+  ASSERT_EQ(s->table()->rowCount(), 2) << s->status().toStdString();
+  s->table()->setCurrentCell(1, 1);   // the snapfit
+  QTableWidget* p = s->parameters();
+  const SkillRecord rec = *w->document()->StepSkillRecord(1);
+  ASSERT_EQ(p->rowCount(), static_cast<int>(rec.parameters.size()));
+  int snap = -1;
+  for (int i = 0; i < p->rowCount(); ++i)
+    if (p->item(i, 0)->data(Qt::UserRole).toString() == "snap_force") snap = i;
+  ASSERT_GE(snap, 0);
+  EXPECT_EQ(p->item(snap, 1)->text(), "14");   // the library's default
+  EXPECT_EQ(p->item(snap, 2)->text(), "N");
+  EXPECT_EQ(p->item(snap, 3)->text(), "[5, 30]");
+  EXPECT_FALSE(p->item(snap, 1)->font().bold());
+
+  // typed into the value cell, as a user does
+  p->setCurrentCell(snap, 1);
+  p->editItem(p->item(snap, 1));
+  QWidget* editor = QApplication::focusWidget();
+  ASSERT_NE(editor, nullptr);
+  QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(editor, "18");
+  QTest::keyClick(editor, Qt::Key_Return);
+  QApplication::processEvents();
+  const AssemblyOperationSpec* op = &w->document()->spec().assembly.operations[1];
+  ASSERT_EQ(op->params.size(), 1u) << s->status().toStdString();
+  EXPECT_EQ(op->params[0].name, "snap_force");
+  EXPECT_EQ(op->params[0].value, "18");
+  EXPECT_FALSE(w->document()->sequence().stale);   // replanned with it
+  EXPECT_NE(w->document()->sequence().project_xml.find("snapfit_snapfit.xml"), std::string::npos);
+  EXPECT_TRUE(p->item(snap, 1)->font().bold());
+  EXPECT_EQ(p->item(snap, 1)->text(), "18");
+
+  // out of range: refused with the planner's message, the cell shows 18 again
+  const EditResult bad = s->SetParameter("snap_force", "45");
+  EXPECT_FALSE(bad.ok);
+  EXPECT_EQ(bad.field, "assembly/operation[snapfit]/skill/param[snap_force]/@value");
+  EXPECT_TRUE(s->status().contains("45 is above max 30")) << s->status().toStdString();
+  EXPECT_EQ(p->item(snap, 1)->text(), "18");
+  EXPECT_EQ(w->document()->spec().assembly.operations[1].params[0].value, "18");
+
+  // undo takes the default back; an empty cell does too
+  w->document()->undo_stack()->undo();
+  EXPECT_TRUE(w->document()->spec().assembly.operations[1].params.empty());
+  EXPECT_EQ(p->item(snap, 1)->text(), "14");
+  ASSERT_TRUE(s->SetParameter("snap_force", "20").ok);
+  ASSERT_TRUE(s->SetParameter("snap_force", "").ok);
+  EXPECT_TRUE(w->document()->spec().assembly.operations[1].params.empty());
+
+  const fs::path out = FC_GUI_ARTIFACT_DIR;
+  fs::create_directories(out);
+  ASSERT_TRUE(s->SetParameter("snap_force", "18").ok);
+  const std::string path = (out / "sequence_parameters.png").string();
+  ASSERT_TRUE(s->grab().save(QString::fromStdString(path)));
+  std::cout << "screenshot: " << path << "\n";
+}
+
 TEST_F(AssemblyDocksTest, ScreenshotOfTheDocksIsNotBlank) {
   const fs::path out = FC_GUI_ARTIFACT_DIR;
   fs::create_directories(out);

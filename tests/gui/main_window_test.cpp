@@ -15,6 +15,7 @@
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <QTest>
+#include <QTimer>
 #include <QTreeView>
 #include <gtest/gtest.h>
 
@@ -299,6 +300,39 @@ TEST_F(MainWindowTest, SaveAsFromTheWindow) {
   ASSERT_TRUE(again.OpenProject(QString::fromStdString(dir.string())).ok);
   EXPECT_EQ(WriteStationSpec(again.document()->spec()), WriteStationSpec(w->document()->spec()));
   EXPECT_DOUBLE_EQ(Frame(again.document(), "box_corner").X_AF.translation().z(), -0.019);
+  fs::remove_all(dir);
+}
+
+TEST_F(MainWindowTest, AutosavesOnATimerAndOffersTheRecoveryOnOpen) {
+  const fs::path dir = fs::temp_directory_path() / ("fc_gui_window_recover_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ASSERT_TRUE(w->SaveProjectAs(QString::fromStdString(dir.string())).ok);
+  auto* timer = w->findChild<QTimer*>("autosave_timer");
+  ASSERT_NE(timer, nullptr);
+  EXPECT_TRUE(timer->isActive());
+  EXPECT_EQ(std::chrono::milliseconds(timer->interval()), MainWindow::kAutosavePeriod);
+  const double saved_z = Frame(w->document(), "box_corner").X_AF.translation().z();
+  w->SelectItem({ItemKind::kFrame, "box_corner"});
+  Type("z", "-17");
+  ASSERT_NE(saved_z, -0.017);
+  // the period passes (shortened here: no 30 s wait)
+  const fs::path autosave = dir / ".station.xml.autosave";
+  EXPECT_FALSE(fs::exists(autosave));
+  timer->setInterval(5);
+  for (int i = 0; i < 200 && !fs::exists(autosave); ++i) QTest::qWait(10);
+  ASSERT_TRUE(fs::exists(autosave));
+  timer->setInterval(MainWindow::kAutosavePeriod);
+  // another window opens it as after a crash: recovery offered, then taken from the menu
+  MainWindow again(false, false);
+  ASSERT_TRUE(again.OpenProject(QString::fromStdString(dir.string())).ok);
+  QAction* recover = again.action("file_recover");
+  ASSERT_NE(recover, nullptr);
+  EXPECT_TRUE(recover->isEnabled());
+  EXPECT_DOUBLE_EQ(Frame(again.document(), "box_corner").X_AF.translation().z(), saved_z);   // not yet
+  recover->trigger();
+  EXPECT_DOUBLE_EQ(Frame(again.document(), "box_corner").X_AF.translation().z(), -0.017);
+  EXPECT_TRUE(again.isWindowModified());
+  EXPECT_FALSE(recover->isEnabled());
   fs::remove_all(dir);
 }
 

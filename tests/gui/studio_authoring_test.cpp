@@ -485,7 +485,8 @@ TEST_F(StudioAuthoringTest, GenerateReportsThePlannersRefusal) {
 
   BuildBoxInFixture(&doc);
   if (HasFatalFailure()) return;
-  // an operation without a skill: the planner lists the skills the station can run
+  // an operation without a skill or a mating: the planner offers the assembly skills the
+  // station can run
   AssemblyOperationSpec op = doc.spec().assembly.operations[0];
   op.skill.clear();
   op.binds.clear();
@@ -493,14 +494,19 @@ TEST_F(StudioAuthoringTest, GenerateReportsThePlannersRefusal) {
   r = doc.GenerateSequence();
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.field, "assembly/operation[box_into_fixture]/skill");
-  EXPECT_NE(r.message.find("box_in_fixture"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("box_in_fixture (fixture_corner)"), std::string::npos) << r.message;
   EXPECT_TRUE(doc.sequence().Empty());
-  // the same list the document offers for the sequence's skill combos
+  // among the list the document offers for the sequence's skill combos
   const std::vector<std::string> runnable = doc.RunnableSkills();
   EXPECT_NE(std::find(runnable.begin(), runnable.end(), "box_in_fixture"), runnable.end());
   EXPECT_EQ(std::find(runnable.begin(), runnable.end(), "estimate_grasp"), runnable.end());   // IRB140 only
-  for (const std::string& s : runnable) EXPECT_NE(r.message.find(s), std::string::npos) << s;
-  // choosing it plans
+  // with its mating the planner chooses the skill
+  op.mating = "fixture_corner";
+  ASSERT_OK(doc.EditOperation("box_into_fixture", op));
+  ASSERT_OK(doc.GenerateSequence());
+  ASSERT_EQ(doc.sequence().steps.size(), 1u);
+  EXPECT_EQ(doc.sequence().steps[0].skill, "box_in_fixture");
+  // naming it plans the same
   ASSERT_OK(doc.SetOperationSkill("box_into_fixture", "box_in_fixture"));
   ASSERT_EQ(doc.sequence().steps.size(), 1u);
   EXPECT_EQ(doc.sequence().steps[0].skill, "box_in_fixture");

@@ -3,10 +3,13 @@
 
 #include "app/studio_document.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -166,6 +169,79 @@ TEST_F(StudioDocumentTest, SaveAsAndReloadGiveTheSameStation) {
   ASSERT_TRUE(doc.Save().ok);
   ASSERT_TRUE(again.Open(dir.string()).ok);
   EXPECT_EQ(WriteStationSpec(again.spec()), WriteStationSpec(doc.spec()));
+  fs::remove_all(dir);
+}
+
+TEST(StudioAutosave, EditsOfAKilledSessionAreRecoveredAsOneUndoableEdit) {
+  testing::App();
+  const fs::path dir = TempDir("crash");
+  fs::copy(kBox, dir, fs::copy_options::recursive);
+  const double saved_mass = [&] {
+    StudioDocument d;
+    EXPECT_TRUE(d.Open(dir.string()).ok);
+    EXPECT_FALSE(d.has_recovery());
+    return d.spec().parts[0].mass;
+  }();
+  // a session edits, autosaves and is killed before it saves
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    StudioDocument d;
+    if (!d.Open(dir.string()).ok || !d.SetPartMass("gray_box", 0.0777).ok || !d.Autosave().ok) _exit(3);
+    ::kill(::getpid(), SIGKILL);
+    _exit(4);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the session was to be killed (exit " << WEXITSTATUS(status) << ")";
+  EXPECT_TRUE(fs::exists(dir / ".station.xml.autosave"));
+
+  StudioDocument doc;
+  ASSERT_TRUE(doc.Open(dir.string()).ok);
+  EXPECT_DOUBLE_EQ(doc.spec().parts[0].mass, saved_mass);   // the file as saved
+  ASSERT_TRUE(doc.has_recovery());
+  EXPECT_EQ(doc.recovery_time().size(), 19u) << doc.recovery_time();
+  ASSERT_TRUE(doc.Recover().ok);
+  EXPECT_DOUBLE_EQ(doc.spec().parts[0].mass, 0.0777);
+  EXPECT_TRUE(doc.dirty());
+  EXPECT_FALSE(doc.has_recovery());
+  doc.undo_stack()->undo();                                  // back to the saved station
+  EXPECT_DOUBLE_EQ(doc.spec().parts[0].mass, saved_mass);
+  doc.undo_stack()->redo();
+  ASSERT_TRUE(doc.Save().ok);                                // saved: the autosave goes
+  EXPECT_FALSE(fs::exists(dir / ".station.xml.autosave"));
+  StudioDocument again;
+  ASSERT_TRUE(again.Open(dir.string()).ok);
+  EXPECT_FALSE(again.has_recovery());
+  EXPECT_DOUBLE_EQ(again.spec().parts[0].mass, 0.0777);
+  fs::remove_all(dir);
+}
+
+TEST(StudioAutosave, NothingUnsavedRemovesItAndAnOlderAutosaveIsNotOffered) {
+  testing::App();
+  const fs::path dir = TempDir("autosave");
+  fs::copy(kBox, dir, fs::copy_options::recursive);
+  StudioDocument doc;
+  ASSERT_TRUE(doc.Open(dir.string()).ok);
+  EXPECT_EQ(doc.autosave_path(), (dir / ".station.xml.autosave").string());
+  ASSERT_TRUE(doc.SetPartMass("gray_box", 0.06).ok);
+  ASSERT_TRUE(doc.Autosave().ok);
+  ASSERT_TRUE(fs::exists(doc.autosave_path()));
+  // the autosave reads as a station (a comment says what it is)
+  EXPECT_DOUBLE_EQ(LoadStationSpec(doc.autosave_path()).parts[0].mass, 0.06);
+  doc.undo_stack()->undo();   // nothing unsaved any more
+  ASSERT_TRUE(doc.Autosave().ok);
+  EXPECT_FALSE(fs::exists(doc.autosave_path()));
+  // an autosave older than the station file (saved since by other means) is not offered
+  ASSERT_TRUE(doc.SetPartMass("gray_box", 0.06).ok);
+  ASSERT_TRUE(doc.Autosave().ok);
+  fs::last_write_time(dir / "station.xml", fs::last_write_time(doc.autosave_path()) + std::chrono::seconds(5));
+  StudioDocument other;
+  ASSERT_TRUE(other.Open(dir.string()).ok);
+  EXPECT_FALSE(other.has_recovery());
+  // discarding (the user let the edits go) removes it
+  doc.DiscardAutosave();
+  EXPECT_FALSE(fs::exists(doc.autosave_path()));
   fs::remove_all(dir);
 }
 

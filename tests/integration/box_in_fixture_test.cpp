@@ -137,6 +137,32 @@ TEST(CliTest, RunWritesReportAndExitsZero) {
     EXPECT_NE(s.str().find(key), std::string::npos) << key;
 }
 
+TEST(CliTest, AGraphOnlyFolderIsPlannedRunGeneratedAndItsSkillsRunsRecorded) {
+  // projects/snapfit-graph-yumi has a station.xml with an <assembly> and no project.xml.
+  const fs::path dir = fs::temp_directory_path() / "fc_cli_graph";
+  fs::remove_all(dir);
+  const std::string project = std::string(FC_SOURCE_DIR) + "/projects/snapfit-graph-yumi";
+  const std::string lib = (dir / "lib.db").string();
+  CliResult r = RunCli("run " + project + " --out " + (dir / "run").string() + " --library " + lib);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("planned from the assembly graph: " + (dir / "run" / "planned").string()), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir / "run" / "planned" / "project.xml"));
+  // the run is recorded for both library skills it ran
+  EXPECT_NE(r.output.find("library " + lib + ": box_in_fixture v1: 1 run, 100 % succeeded"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("library " + lib + ": snapfit v1: 1 run, 100 % succeeded"), std::string::npos) << r.output;
+  r = RunCli("library show snapfit --library " + lib);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 runs"), std::string::npos) << r.output;
+  // generate plans it the same way
+  r = RunCli("generate " + project + " --out " + (dir / "gen").string() + " --library " + lib);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "gen" / "planned" / "project.xml"));
+  EXPECT_TRUE(fs::exists(dir / "gen" / "program.xml"));
+  fs::remove_all(dir);
+}
+
 TEST(CliTest, LearnFileIsCreatedWithItsFolderAndReadBack) {
   // --learn on single runs: the first creates the file (and its folder) after the report, the
   // second reads it and adds its contacts.

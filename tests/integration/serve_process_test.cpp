@@ -1,7 +1,8 @@
 // End-to-end: `forcecell serve` as its own process, driven over plain HTTP on loopback: the
 // stock box-in-fixture project registered, two runs at once on two workers, their reports
-// and plots, the library export, errors, and a clean exit on SIGTERM. The port is the one
-// the server prints (it listens on port 0: any free port).
+// and plots, the library export, errors, and a clean exit on SIGTERM; and `forcecell run
+// --service` as a client process of it. The port is the one the server prints (it listens on
+// port 0: any free port).
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -140,6 +142,40 @@ class ServeProcessTest : public ::testing::Test {
     return HttpRequest(url_, method, path, body);
   }
 
+  // Runs `forcecell ARGS...` as its own process, stdout and stderr into *output; its wait
+  // status, -1 when it did not exit within kRunTimeout (it is killed then).
+  int RunClient(const std::vector<std::string>& args, std::string* output) {
+    const std::string log = (dir_ / "client.txt").string();
+    std::vector<char*> argv = {const_cast<char*>(FC_CLI_PATH)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      FILE* f = std::fopen(log.c_str(), "w");
+      if (f == nullptr) ::_exit(126);
+      ::dup2(::fileno(f), STDOUT_FILENO);
+      ::dup2(::fileno(f), STDERR_FILENO);
+      ::execv(FC_CLI_PATH, argv.data());
+      ::_exit(127);
+    }
+    if (pid < 0) return -1;
+    int status = -1;
+    const auto deadline = Clock::now() + kRunTimeout;
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+      if (Clock::now() > deadline) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, nullptr, 0);
+        status = -1;
+        break;
+      }
+      // keeps the server's stdout pipe drained meanwhile (and waits)
+      if (!ReadOutput(100)) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    std::ifstream in(log);
+    output->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return status;
+  }
+
   // Polls GET /runs/{id} until the run has finished; the last answer.
   json WaitDone(const std::string& id) {
     const auto deadline = Clock::now() + kRunTimeout;
@@ -222,6 +258,52 @@ TEST_F(ServeProcessTest, TwoConcurrentRunsReportsLibraryErrorsAndSigterm) {
   ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_NE(output_.find("stopping (SIGTERM)"), std::string::npos) << output_;
+}
+
+TEST_F(ServeProcessTest, RunWithServiceIsAClientThatFetchesTheReport) {
+  const uint16_t port = StartServer();
+  ASSERT_NE(port, 0) << "no port printed; stdout: " << output_;
+  url_.port = port;
+  const std::string service = "http://127.0.0.1:" + std::to_string(port);
+  const fs::path out = dir_ / "client-out";
+
+  std::string log;
+  const int status = RunClient({"run", kBoxInFixture, "--out", out.string(), "--service", service}, &log);
+  ASSERT_NE(status, -1) << "the client did not exit within the bound; output:\n" << log;
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << log;
+  for (const char* name : {"report.json", "report.html", "signals.csv"})
+    EXPECT_TRUE(fs::exists(out / name) && fs::file_size(out / name) > 0) << name << " not fetched; output:\n" << log;
+
+  // the run the client started, as the service reports it: the same outcome and cycle time
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(service: run (\S+) of box-in-fixture on )"))) << log;
+  EXPECT_NE(log.find(" on " + service), std::string::npos) << log;
+  const json run = Json(Call("GET", "/runs/" + m[1].str()));
+  EXPECT_EQ(run.value("status", ""), "succeeded") << run.dump();
+  std::ifstream in(out / "report.json");
+  const json report = json::parse(in, nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << "report.json is not JSON";
+  EXPECT_EQ(report.value("outcome", ""), "succeeded") << report.dump().substr(0, 400);
+  EXPECT_EQ(report.value("seed", 0), 1);  // forcecell run's default seed
+  ASSERT_TRUE(report.contains("cycle_time_s") && run.contains("cycle_time_s"));
+  EXPECT_GT(report["cycle_time_s"].get<double>(), 0.0);
+  EXPECT_EQ(report["cycle_time_s"].get<double>(), run["cycle_time_s"].get<double>());
+
+  // nothing listens on port 1: a non-zero exit naming the URL
+  log.clear();
+  const int refused = RunClient({"run", kBoxInFixture, "--out", (dir_ / "refused").string(), "--service",
+                                 "http://127.0.0.1:1"},
+                                &log);
+  ASSERT_NE(refused, -1) << log;
+  ASSERT_TRUE(WIFEXITED(refused)) << log;
+  EXPECT_NE(WEXITSTATUS(refused), 0) << log;
+  EXPECT_NE(log.find("http://127.0.0.1:1"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir_ / "refused" / "report.json"));
+
+  const int term = Terminate();
+  ASSERT_NE(term, -1) << "no exit within the bound after SIGTERM";
+  EXPECT_TRUE(WIFEXITED(term) && WEXITSTATUS(term) == 0);
 }
 
 }  // namespace

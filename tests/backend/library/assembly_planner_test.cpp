@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "backend/library/default_library.h"
+#include "backend/library/skill_parameters.h"
 #include "backend/skills/executor.h"
 #include "station/errors.h"
 #include "tests/backend/library/library_test_util.h"
@@ -70,14 +71,20 @@ TEST(AssemblyPlannerTest, TheSnapfitGraphBindsTheSkillsToolFromTheGraspAndRuns) 
 }
 
 // The snapfit station's text with `from` replaced by `to` in its assembly, compiled.
-StationModel EditedSnapfitStation(const std::string& from, const std::string& to) {
+// snapfit-yumi's station with its <assembly> edited: each `from` replaced by its `to`.
+StationModel EditedSnapfitStation(const std::vector<std::pair<std::string, std::string>>& edits) {
   const std::string path = kProjects + "snapfit-yumi/station.xml";
   std::ifstream f(path);
   std::string xml((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const size_t at = xml.find(from, xml.find("<assembly"));
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) xml.replace(at, from.size(), to);
+  for (const auto& [from, to] : edits) {
+    const size_t at = xml.find(from, xml.find("<assembly"));
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) xml.replace(at, from.size(), to);
+  }
   return CompileStation(ParseStationSpec(xml, path, kProjects + "snapfit-yumi"));
+}
+StationModel EditedSnapfitStation(const std::string& from, const std::string& to) {
+  return EditedSnapfitStation({{from, to}});
 }
 
 std::string PlanError(const StationModel& station, SkillLibrary& lib) {
@@ -160,12 +167,14 @@ TEST(AssemblyPlannerTest, TheThesisSnapfitExampleIsPlannedFromItsGraphAndRuns) {
 TEST(AssemblyPlannerTest, BadGraphsNameTheOperationAndWhatIsWrong) {
   testing::TempDir dir;
   SkillLibrary lib = OpenLibrary(dir / "library.db");
-  // no skill chosen: the skills this station can run are listed
-  const std::string none =
-      PlanError(EditedSnapfitStation("<skill name=\"snapfit\"", "<skill name=\"\""), lib);
+  // neither a skill nor a mating: the assembly skills this station can run (and whose frames
+  // and tools the operation's binds name) are offered
+  const std::string none = PlanError(EditedSnapfitStation("<skill name=\"snapfit\"", "<skill"), lib);
   EXPECT_NE(none.find("assembly/operation[snapfit]/skill"), std::string::npos) << none;
-  EXPECT_NE(none.find("snapfit"), std::string::npos) << none;
-  EXPECT_NE(none.find("box_in_fixture"), std::string::npos) << none;
+  EXPECT_NE(none.find("snapfit (snap_fit)"), std::string::npos) << none;
+  EXPECT_EQ(none.find("box_in_fixture"), std::string::npos) << none;   // no tool 'tip' to bind
+  EXPECT_EQ(none.find("guarded_motion"), std::string::npos) << none;   // a building block
+  EXPECT_EQ(none.find("snapfit_irb140"), std::string::npos) << none;   // an IRB140 skill
   // a skill the library does not have
   const std::string unknown =
       PlanError(EditedSnapfitStation("<skill name=\"snapfit\"", "<skill name=\"nosuch\""), lib);
@@ -188,11 +197,134 @@ TEST(AssemblyPlannerTest, BadGraphsNameTheOperationAndWhatIsWrong) {
     EXPECT_NE(std::string(e.what()).find("station.xml:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("operation[snapfit]/@moved"), std::string::npos) << e.what();
   }
+  // a part lying too loosely for a position-based pick: the part's line and field
+  try {
+    const std::string path = kProjects + "snapfit-yumi/station.xml";
+    std::ifstream f(path);
+    std::string xml((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string from = "<uncertainty xyz=\"0.001 0.001 0\" rpy_deg=\"0 0 1\"/>";
+    const size_t at = xml.find(from, xml.find("<part name=\"switch\""));
+    ASSERT_NE(at, std::string::npos);
+    xml.replace(at, from.size(), "<uncertainty xyz=\"0.012 0 0\" rpy_deg=\"0 0 0\"/>");
+    const StationModel loose = CompileStation(ParseStationSpec(xml, path, kProjects + "snapfit-yumi"));
+    const std::string e = PlanError(loose, lib);
+    EXPECT_NE(e.find("part[switch]/uncertainty: operation snapfit picks switch by position, but it lies within +-12 mm"),
+              std::string::npos)
+        << e;
+  } catch (const InputError& e) {
+    FAIL() << e.what();
+  }
   // an operation ordered after itself through `after`
   const std::string cycle = PlanError(
       EditedSnapfitStation("<operation id=\"snapfit\"", "<operation id=\"snapfit\" after=\"snapfit\""),
       lib);
   EXPECT_NE(cycle.find("cycle"), std::string::npos) << cycle;
+}
+
+TEST(AssemblyPlannerTest, AnOperationWithoutASkillGetsTheLibrarysSkillForItsMating) {
+  testing::TempDir dir;
+  SkillLibrary lib = OpenLibrary(dir / "library.db");
+  const StationModel named = EditedSnapfitStation("<operation id=\"snapfit\"", "<operation id=\"snapfit\"");
+  const StationModel by_mating = EditedSnapfitStation(
+      {{"<operation id=\"snapfit\"", "<operation id=\"snapfit\" mating=\"snap_fit\""},
+       {"<skill name=\"snapfit\"", "<skill"}});
+  const AssemblyPlan want = PlanAssembly(named, lib, "x");
+  const AssemblyPlan got = PlanAssembly(by_mating, lib, "x");
+  // snapfit is the only snap_fit skill for a YuMi with a table sensor (snapfit_irb140 is not)
+  ASSERT_EQ(got.skills.size(), 1u);
+  EXPECT_EQ(got.skills[0], (std::pair<std::string, int>("snapfit", 1)));
+  ASSERT_EQ(got.notes.size(), 1u);
+  EXPECT_NE(got.notes[0].find("snapfit: chose snapfit v1 from the library for mating snap_fit"), std::string::npos)
+      << got.notes[0];
+  EXPECT_EQ(got.notes[0].find("also runnable"), std::string::npos) << got.notes[0];
+  EXPECT_TRUE(want.notes.empty());
+  // the same program and skill file as with the skill named
+  EXPECT_EQ(got.project_xml, want.project_xml);
+  EXPECT_EQ(got.skill_files, want.skill_files);
+
+  // Of several that fit, the best proven: a second snap_fit skill (the same specification
+  // under another name) wins once its recorded success rate is higher.
+  SkillRecord copy = lib.Show("snapfit");
+  copy.name = "snapfit_b";
+  copy.provenance = Provenance();
+  lib.Add(copy);
+  lib.RecordRun("snapfit_b", 1, true, 8.0);
+  lib.RecordRun("snapfit_b", 1, false, 0.0);   // 1/2
+  lib.RecordRun("snapfit", 1, true, 8.0);      // 1/1
+  AssemblyPlan p = PlanAssembly(by_mating, lib, "x");
+  EXPECT_EQ(p.skills[0].first, "snapfit");
+  EXPECT_NE(p.notes[0].find("(1/1 runs succeeded); also runnable: snapfit_b v1"), std::string::npos) << p.notes[0];
+  lib.RecordRun("snapfit", 1, false, 0.0);     // 1/2
+  lib.RecordRun("snapfit", 1, false, 0.0);     // 1/3 < 1/2
+  p = PlanAssembly(by_mating, lib, "x");
+  EXPECT_EQ(p.skills[0].first, "snapfit_b");
+  EXPECT_NE(p.notes[0].find("also runnable: snapfit v1"), std::string::npos) << p.notes[0];
+  // a pinned skill stays what it is
+  EXPECT_EQ(PlanAssembly(named, lib, "x").skills[0].first, "snapfit");
+}
+
+TEST(AssemblyPlannerTest, NoSkillFitsTheMatingSaysWhyForEachCandidate) {
+  testing::TempDir dir;
+  SkillLibrary lib = OpenLibrary(dir / "library.db");
+  // screwing: the library's screw skill is a two-arm one with estimated forces
+  const std::string screw = PlanError(
+      EditedSnapfitStation({{"<operation id=\"snapfit\"", "<operation id=\"snapfit\" mating=\"screw\""},
+                            {"<skill name=\"snapfit\"", "<skill"}}),
+      lib);
+  EXPECT_NE(screw.find("station.xml:93: assembly/operation[snapfit]/skill: no skill for mating 'screw' fits"),
+            std::string::npos)
+      << screw;
+  EXPECT_NE(screw.find("screw_nut v1 (needs force sensing estimated ft_wrist"), std::string::npos) << screw;
+  // a mating no skill makes
+  const std::string weld = PlanError(
+      EditedSnapfitStation({{"<operation id=\"snapfit\"", "<operation id=\"snapfit\" mating=\"weld\""},
+                            {"<skill name=\"snapfit\"", "<skill"}}),
+      lib);
+  EXPECT_NE(weld.find("assembly/operation[snapfit]/@mating"), std::string::npos) << weld;
+  EXPECT_NE(weld.find("has no skill for mating 'weld'"), std::string::npos) << weld;
+  EXPECT_NE(weld.find("snap_fit"), std::string::npos) << weld;   // the matings there are
+}
+
+TEST(AssemblyPlannerTest, ParametersAreSetIntoTheSkillFileTheOperationRuns) {
+  testing::TempDir dir;
+  SkillLibrary lib = OpenLibrary(dir / "library.db");
+  const SkillRecord rec = lib.Show("snapfit");
+  const SkillParameter* snap = nullptr;
+  for (const SkillParameter& q : rec.parameters)
+    if (q.name == "snap_force") snap = &q;
+  ASSERT_NE(snap, nullptr);
+  ASSERT_FALSE(snap->at.empty());
+  const auto with = [](const std::string& params) {
+    return EditedSnapfitStation("<bind tool=\"tip\" part_frame=\"switch_tip_frame\"/>",
+                                "<bind tool=\"tip\" part_frame=\"switch_tip_frame\"/>" + params);
+  };
+  const AssemblyPlan plan = PlanAssembly(with("<param name=\"snap_force\" value=\"20\"/>"), lib, "x");
+  ASSERT_EQ(plan.skill_files.size(), 1u);
+  EXPECT_EQ(plan.skill_files[0].first, "snapfit_snapfit.xml");   // an instance of this operation
+  EXPECT_NE(plan.project_xml.find("skills/snapfit_snapfit.xml"), std::string::npos);
+  // every place of the parameter has the value; the record's other values are as they were
+  SkillRecord instance = rec;
+  instance.specification = plan.skill_files[0].second;
+  for (const std::string& t : ParameterTextAt(instance, *snap, "plan", 0)) EXPECT_EQ(t, "20");
+  for (const SkillParameter& q : rec.parameters) {
+    if (q.name == "snap_force" || q.at.empty()) continue;
+    EXPECT_EQ(ParameterTextAt(instance, q, "plan", 0), ParameterTextAt(rec, q, "lib", 0)) << q.name;
+  }
+  // and the instance loads as a skill
+  const Project p = LoadProject(WriteAssemblyPlan(plan, dir / "planned"));
+  EXPECT_EQ(Skills(p).size(), 1u);
+  // bad values name the line and the parameter
+  const std::string high = PlanError(with("<param name=\"snap_force\" value=\"99\"/>"), lib);
+  EXPECT_NE(high.find("station.xml:97: assembly/operation[snapfit]/skill/param[snap_force]/@value: 99 is above max 30"),
+            std::string::npos)
+      << high;
+  const std::string unknown = PlanError(with("<param name=\"snap_strength\" value=\"9\"/>"), lib);
+  EXPECT_NE(unknown.find("param[snap_strength]/@name: skill snapfit v1 has no parameter 'snap_strength'"),
+            std::string::npos)
+      << unknown;
+  const std::string twice =
+      PlanError(with("<param name=\"snap_force\" value=\"20\"/><param name=\"snap_force\" value=\"21\"/>"), lib);
+  EXPECT_NE(twice.find("given twice"), std::string::npos) << twice;
 }
 
 }  // namespace

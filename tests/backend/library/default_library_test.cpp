@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 
 #include "backend/library/default_library.h"
@@ -78,6 +82,39 @@ TEST(DefaultLibrary, ResolvedThroughTheResourceDir) {
   EXPECT_THROW(OpenLibrary(dir / "lib.db"), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "lib.db"));
   unsetenv("FORCECELL_RESOURCE_DIR");
+}
+
+TEST(DefaultLibrary, ProcessesOpeningANewLibraryAtOnceAllGetTheWholeOfIt) {
+  // Parallel runs on a fresh machine each open the default library first: every one sees
+  // the seeded library, none an empty or half-seeded file, and none is refused.
+  TempDir dir;
+  const std::string path = (dir.path() / "new" / "library.db").string();
+  const int n = 6;
+  std::vector<pid_t> children;
+  for (int i = 0; i < n; ++i) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      int code = 3;
+      try {
+        SkillLibrary lib = OpenLibrary(path);
+        code = lib.CountRecords() == static_cast<int>(LoadBundle(testing::DefaultBundle()).size()) ? 0 : 4;
+      } catch (...) {
+        code = 5;
+      }
+      _exit(code);
+    }
+    children.push_back(pid);
+  }
+  for (pid_t pid : children) {
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "3: never ran, 4: records missing, 5: refused";
+  }
+  // nothing left of the seeding besides the library
+  for (const auto& e : std::filesystem::directory_iterator(dir.path() / "new"))
+    EXPECT_EQ(e.path().filename().string().find(".seed-"), std::string::npos) << e.path();
 }
 
 }  // namespace

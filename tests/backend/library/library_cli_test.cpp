@@ -4,8 +4,11 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "library_test_util.h"
 #include "station/xml_util.h"
@@ -83,6 +86,56 @@ TEST(LibraryCli, ListSearchShowImportExportAdd) {
   r = RunCli(dir, "add " + (dir / "bad.xml") + " --name bad --description d" + lib);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("bad.xml:3: skill/state/bogus: unknown element"), std::string::npos) << r.out;
+}
+
+// The NAME column of `library search`'s table, in order (empty for "no skills match").
+std::vector<std::string> TableNames(const std::string& out) {
+  std::vector<std::string> names;
+  std::istringstream in(out.substr(std::min(out.size(), out.find("NAME "))));
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line))
+    if (!line.empty()) names.push_back(line.substr(0, line.find(' ')));
+  return names;
+}
+
+TEST(LibraryCli, SearchByNamePrefixParameterAndStation) {
+  if (std::string(FC_CLI_PATH).empty()) GTEST_SKIP() << "no forcecell executable";
+  testing::TempDir dir;
+  const std::string lib = " --library " + (dir / "lib.db");
+  using Names = std::vector<std::string>;
+  Result r = RunCli(dir, "search --name snapfit" + lib);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(TableNames(r.out), Names{"snapfit"}) << r.out;
+  r = RunCli(dir, "search --name snap" + lib);  // exact: no such skill
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("no skills match"), std::string::npos) << r.out;
+  r = RunCli(dir, "search --prefix snap" + lib);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(TableNames(r.out), (Names{"snapfit", "snapfit_irb140"})) << r.out;
+  // the stock skills with a contact_threshold (resources/library/default.xml)
+  r = RunCli(dir, "search --parameter contact_threshold" + lib);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(TableNames(r.out), (Names{"box_in_fixture", "check_orientation", "guarded_motion", "screw_nut"}))
+      << r.out;
+  // of those, the IRB140 cell (one arm, a wrist sensor) runs only the plain guarded motion
+  const std::string irb140 = std::string(FC_SOURCE_DIR) + "/projects/snapfit-irb140/station.xml";
+  r = RunCli(dir, "search --parameter contact_threshold --runnable-on " + irb140 + lib);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(TableNames(r.out), Names{"guarded_motion"}) << r.out;
+  r = RunCli(dir, "search --runnable-on " + irb140 + lib);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(TableNames(r.out), (Names{"estimate_grasp", "guarded_motion", "snapfit_irb140"})) << r.out;
+
+  r = RunCli(dir, "search --name snapfit --prefix snap" + lib);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("command line: --prefix: give one of TEXT, --name, --prefix, --parameter "
+                       "(got --name and --prefix)"),
+            std::string::npos)
+      << r.out;
+  r = RunCli(dir, "search thread --parameter contact_threshold" + lib);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("(got TEXT and --parameter)"), std::string::npos) << r.out;
 }
 
 }  // namespace

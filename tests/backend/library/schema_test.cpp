@@ -59,7 +59,7 @@ TEST(LibrarySchema, MigratesVersion1KeepingDataAndIndexingIt) {
   BuildV1(path);
   SkillLibrary lib(path);
   EXPECT_EQ(lib.db().UserVersion(), kLibrarySchemaVersion);
-  EXPECT_EQ(kLibrarySchemaVersion, 2);
+  EXPECT_EQ(kLibrarySchemaVersion, 3);
   EXPECT_EQ(lib.CountRecords(), 3);
 
   const SkillRecord w1 = lib.Show("wiggle", 1);
@@ -68,6 +68,9 @@ TEST(LibrarySchema, MigratesVersion1KeepingDataAndIndexingIt) {
   EXPECT_EQ(w1.requirements.robot_kinds, std::vector<std::string>{"yumi"});
   EXPECT_TRUE(w1.requirements.fixture);
   ASSERT_EQ(w1.parameters.size(), 1u);
+  // v3's fields on old records: no matings, parameters without places
+  EXPECT_TRUE(w1.matings.empty());
+  EXPECT_EQ(w1.parameters[0].at, "");
   EXPECT_EQ(w1.parameters[0].name, "wiggle_amplitude");
   EXPECT_EQ(w1.parameters[0].max, 10.0);
   // The v2 provenance columns start empty.

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "backend/library/library_bundle.h"
+#include "backend/library/schema.h"
 #include "backend/library/skill_library.h"
 #include "backend/library/station_capabilities.h"
 #include "library_test_util.h"
@@ -268,7 +269,7 @@ TEST(SkillLibrary, FclibRoundTripAndSelection) {
   {
     // A standalone file: same schema version, not in WAL mode, no side files.
     sql::Database f(dir / "all.fclib", sql::Database::Mode::kReadOnly);
-    EXPECT_EQ(f.UserVersion(), 2);
+    EXPECT_EQ(f.UserVersion(), kLibrarySchemaVersion);
     sql::Statement j(f, "PRAGMA journal_mode");
     ASSERT_TRUE(j.Step());
     EXPECT_EQ(j.Text(0), "delete");

@@ -17,6 +17,8 @@
 #include <string>
 #include <thread>
 
+#include "backend/library/skill_record.h"
+#include "backend/library/station_capabilities.h"
 #include "backend/service/http_client.h"
 #include "tests/support/http_json.h"
 #include "backend/service/jobs.h"
@@ -441,6 +443,70 @@ TEST(ServerTest, SkillLibrary) {
   EXPECT_NE(xml.body.find("name=\"press\""), std::string::npos);
   EXPECT_EQ(xml.body.find("name=\"snapfit\""), std::string::npos);
   ExpectError(Call(s, "GET", "/library/export?names=nope"), 404, "names");
+}
+
+// Names of a GET /library/skills answer, in its order.
+std::vector<std::string> SkillNames(const HttpResponse& r) {
+  EXPECT_EQ(r.status, 200) << r.body;
+  const json j = Json(r);
+  std::vector<std::string> names;
+  for (const json& k : j["skills"]) names.push_back(k["name"]);
+  return names;
+}
+
+TEST(ServerTest, LibrarySearchByNamePrefixParameterAndProjectStation) {
+  TempDir dir;
+  Server s(Options(dir));
+  ASSERT_NE(s.Start(), 0);
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(SkillNames(Call(s, "GET", "/library/skills?name=snapfit")), Names{"snapfit"});
+  EXPECT_EQ(SkillNames(Call(s, "GET", "/library/skills?name=snap")), Names{});  // exact only
+  EXPECT_EQ(SkillNames(Call(s, "GET", "/library/skills?prefix=snap")), (Names{"snapfit", "snapfit_irb140"}));
+
+  // parameter: exactly the skills of the whole list that have one of that name
+  const json all = Json(Call(s, "GET", "/library/skills"));
+  Names with_threshold;
+  for (const json& k : all["skills"])
+    for (const json& p : k["parameters"])
+      if (p["name"] == "contact_threshold") with_threshold.push_back(k["name"]);
+  const Names got = SkillNames(Call(s, "GET", "/library/skills?parameter=contact_threshold"));
+  EXPECT_EQ(got, with_threshold);
+  for (const char* expected : {"box_in_fixture", "guarded_motion"})
+    EXPECT_NE(std::find(got.begin(), got.end(), expected), got.end()) << expected;
+  EXPECT_EQ(SkillNames(Call(s, "GET", "/library/skills?parameter=no_such_parameter")), Names{});
+
+  // runnable_on: the whole list filtered by CanRun with the station file's capabilities
+  // (LoadStationCapabilities on the file; the service takes its registered project's station)
+  for (const std::string project : {"box-in-fixture", "snapfit-irb140"}) {
+    const std::string id = Register(s, std::string(FC_SOURCE_DIR) + "/projects/" + project);
+    const StationCapabilities caps = LoadStationCapabilities(
+        std::string(FC_SOURCE_DIR) + "/projects/" + project + "/station.xml");
+    Names runnable;
+    for (const json& k : all["skills"]) {
+      DeviceRequirements q;
+      q.robot_kinds = k["requires"]["robots"].get<Names>();
+      q.arms = k["requires"]["arms"];
+      q.grippers = k["requires"]["grippers"].get<Names>();
+      q.force_sensing = k["requires"]["force_sensing"].get<Names>();
+      q.fixture = k["requires"]["fixture"];
+      if (CanRun(caps, q)) runnable.push_back(k["name"]);
+    }
+    EXPECT_EQ(SkillNames(Call(s, "GET", "/library/skills?runnable_on=" + id)), runnable) << project;
+  }
+  // YuMi's cell runs the YuMi snapfit, not the IRB140's, and the IRB140's the other way round
+  const Names yumi = SkillNames(Call(s, "GET", "/library/skills?runnable_on=box-in-fixture"));
+  const Names irb140 = SkillNames(Call(s, "GET", "/library/skills?runnable_on=snapfit-irb140"));
+  EXPECT_NE(std::find(yumi.begin(), yumi.end(), "box_in_fixture"), yumi.end());
+  EXPECT_NE(std::find(yumi.begin(), yumi.end(), "snapfit"), yumi.end());
+  EXPECT_EQ(std::find(yumi.begin(), yumi.end(), "snapfit_irb140"), yumi.end());
+  EXPECT_NE(std::find(irb140.begin(), irb140.end(), "snapfit_irb140"), irb140.end());
+  EXPECT_EQ(std::find(irb140.begin(), irb140.end(), "snapfit"), irb140.end());
+
+  ExpectError(Call(s, "GET", "/library/skills?runnable_on=nope"), 400, "runnable_on", "no project \"nope\"");
+  ExpectError(Call(s, "GET", "/library/skills?q=snap*&name=snapfit"), 400, "name", "got q and name");
+  ExpectError(Call(s, "GET", "/library/skills?prefix=snap&runnable_on=box-in-fixture"), 400,
+              "runnable_on", "got prefix and runnable_on");
+  ExpectError(Call(s, "GET", "/library/skills?parameter="), 400, "parameter", "must not be empty");
 }
 
 TEST(ServerTest, OpenApiDocumentHasExactlyTheRegisteredRoutes) {
