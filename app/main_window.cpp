@@ -14,6 +14,7 @@
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
@@ -28,6 +29,7 @@
 #include <QTreeView>
 
 #include "app/assembly_graph_view.h"
+#include "app/jog_panel.h"
 #include "app/library_browser.h"
 #include "app/property_panel.h"
 #include "app/run_panel.h"
@@ -258,6 +260,15 @@ void MainWindow::BuildDocks() {
   connect(run_panel_, &RunPanel::message, this, &MainWindow::OnPanelMessage);
   // F5 raises the dock: the run is watched there
   connect(run_panel_->run_action(), &QAction::triggered, run_dock, &QDockWidget::raise);
+  // the Jog dock: the arms moved joint by joint or Cartesian, positions taught as frames
+  jog_ = new JogPanel(&doc_, this);
+  jog_->setObjectName("jog_panel");
+  auto* jog_dock = new QDockWidget("Jog", this);
+  jog_dock->setObjectName("dock_jog");
+  jog_dock->setWidget(jog_);
+  addDockWidget(Qt::BottomDockWidgetArea, jog_dock);
+  tabifyDockWidget(sequence_dock, jog_dock);
+  connect(jog_, &JogPanel::message, this, &MainWindow::OnPanelMessage);
   sequence_dock->raise();
   library_ = new LibraryBrowser(this);
   library_->setObjectName("library_browser");
@@ -382,6 +393,17 @@ void MainWindow::BuildActions() {
     a->setToolTip(QString("%1 (%2)").arg(n.tip, key.toString()));
     add_actions.push_back(a);
   }
+  QAction* a_mesh = station->addAction("Import &Mesh...", QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_I), this, [this] {
+    if (!interactive_) return;
+    const QString f = QFileDialog::getOpenFileName(this, "Import a mesh as a part or fixture", {},
+                                                   "Meshes (*.stl *.obj *.dae *.gltf *.glb *.ply *.3ds *.fbx);;All files (*)");
+    if (f.isEmpty()) return;
+    bool ok = false;
+    const QString as = QInputDialog::getItem(this, "Import mesh", "Import as", {"part", "fixture"}, 0, false, &ok);
+    if (ok) AddObject(as == "fixture" ? NewObjectKind::kFixture : NewObjectKind::kPart, f);
+  });
+  a_mesh->setObjectName("import_mesh");
+  a_mesh->setToolTip("Import an STL/OBJ/DAE/glTF mesh as a part (mass, material) or fixture (Ctrl+Alt+I)");
   station->addSeparator();
   station->addAction(a_remove);
 
@@ -592,9 +614,10 @@ EditResult MainWindow::RemoveSelected() {
   return r;
 }
 
-void MainWindow::AddObject(NewObjectKind kind) {
+void MainWindow::AddObject(NewObjectKind kind, const QString& mesh_file) {
   if (!interactive_) return;   // tests drive AddObjectDialog and the document directly
   AddObjectDialog d(&doc_, kind, this);
+  if (!mesh_file.isEmpty() && d.field("mesh") != nullptr) d.field("mesh")->setText(mesh_file);
   if (d.exec() != QDialog::Accepted) return;
   const QString what = QString("%1 %2").arg(NewObjectKindName(kind), Q(d.object_name()));
   ShowMessage("added " + what, false);

@@ -27,6 +27,7 @@ class QTreeView;
 namespace fc::studio {
 
 class AssemblyGraphPanel;
+class JogPanel;
 class LibraryBrowser;
 class PropertyPanel;
 class RunPanel;
@@ -65,12 +66,14 @@ class MainWindow : public QMainWindow {
   SkillComposerWidget* composer() { return composer_; }
   LibraryBrowser* library() { return library_; }
   RunPanel* run_panel() { return run_panel_; }
+  JogPanel* jog() { return jog_; }
   // The menu and toolbar actions by object name ("add_robot", "add_sensor", "add_fixture",
   // "add_part", "add_tool", "add_material", "remove_selected", "add_operation",
   // "generate_sequence", ...); nullptr when there is none.
   QAction* action(const QString& object_name) const;
   // Adds an object through its dialog (interactive), or reports that there is none to show.
-  void AddObject(NewObjectKind kind);
+  // The add dialog of `kind`; a part or fixture with `mesh_file` filled in (Import Mesh).
+  void AddObject(NewObjectKind kind, const QString& mesh_file = {});
   // Removes the selected station object through the document.
   EditResult RemoveSelected();
   QString status_message() const;
@@ -107,6 +110,7 @@ class MainWindow : public QMainWindow {
   SkillComposerWidget* composer_;
   LibraryBrowser* library_;
   RunPanel* run_panel_;
+  JogPanel* jog_;
   QPlainTextEdit* log_;
   QLabel* message_;
   QLabel* cursor_;

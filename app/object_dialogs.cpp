@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 
 #include <QComboBox>
@@ -12,6 +13,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QVBoxLayout>
+
+#include "station/errors.h"
 
 namespace fc::studio {
 
@@ -121,6 +124,7 @@ AddObjectDialog::AddObjectDialog(StudioDocument* doc, NewObjectKind kind, QWidge
       AddField("size_x", "Box x [mm]", "100");
       AddField("size_y", "Box y [mm]", "100");
       AddField("size_z", "Box z [mm]", "8");
+      AddMeshFields();
       break;
     }
     case NewObjectKind::kPart:
@@ -129,6 +133,7 @@ AddObjectDialog::AddObjectDialog(StudioDocument* doc, NewObjectKind kind, QWidge
       AddField("size_x", "Box x [mm]", "40");
       AddField("size_y", "Box y [mm]", "40");
       AddField("size_z", "Box z [mm]", "40");
+      AddMeshFields();
       AddField("unc_x", "Uncertainty x [mm]", "0");
       AddField("unc_y", "Uncertainty y [mm]", "0");
       AddField("unc_yaw", "Uncertainty yaw [deg]", "0");
@@ -153,6 +158,14 @@ AddObjectDialog::AddObjectDialog(StudioDocument* doc, NewObjectKind kind, QWidge
   }
   message_ = AddMessageAndButtons(this, outer, [this] { return Apply().ok; });
   setMinimumWidth(420);
+}
+
+void AddObjectDialog::AddMeshFields() {
+  AddField("mesh", "Mesh file", "")
+      ->setToolTip("STL, OBJ, DAE, glTF, ... (assimp); empty: the box above. Collides as its convex hull "
+                   "(MuJoCo): give a concave fixture as boxes");
+  AddCombo("mesh_units", "Mesh units", {"mm", "m", "in"}, false)->setToolTip("the units the file's coordinates are in");
+  AddCombo("mesh_place", "Mesh placed", {"bottom centre at the frame", "file origin at the frame"}, false);
 }
 
 QLineEdit* AddObjectDialog::AddField(const QString& name, const QString& label, const QString& value) {
@@ -222,7 +235,23 @@ EditResult AddObjectDialog::Apply() {
   auto text = [&](const char* c) { return combo(c)->currentText().trimmed().toStdString(); };
   Isometry3 X = Isometry3::Identity();
   if (kind_ != NewObjectKind::kMaterial && !Pose(&X)) return EditResult::Error(error_.toStdString());
+  // the object's one shape: the mesh file when one is given, else the box
   auto box = [&](ShapeSpec* g, const char* rgba) {
+    if (const std::string file = field("mesh")->text().trimmed().toStdString(); !file.empty()) {
+      const std::string units = text("mesh_units");
+      const double scale = units == "mm" ? 0.001 : units == "in" ? 0.0254 : 1.0;
+      try {
+        const std::string base = doc_->station_path().empty()
+                                     ? std::filesystem::current_path().string()
+                                     : std::filesystem::path(doc_->station_path()).parent_path().string();
+        *g = MeshShape(ResolvePath(file, base), scale, text("mesh_place") == "bottom centre at the frame");
+      } catch (const InputError& e) {
+        Refuse(Q(e.what()), "mesh");
+        return false;
+      }
+      g->rgba = rgba;
+      return true;
+    }
     double sx = 0, sy = 0, sz = 0;
     if (!Number("size_x", &sx) || !Number("size_y", &sy) || !Number("size_z", &sz)) return false;
     if (!(sx > 0 && sy > 0 && sz > 0)) {
@@ -274,7 +303,7 @@ EditResult AddObjectDialog::Apply() {
       x.X_MF = X;
       ShapeSpec g;
       if (!box(&g, "0.7 0.72 0.75 1")) return EditResult::Error(error_.toStdString());
-      g.X_BG.translation() = Vector3(0, 0, g.size.z() / 2);   // standing on the fixture frame
+      if (g.kind == ShapeSpec::Kind::kBox) g.X_BG.translation() = Vector3(0, 0, g.size.z() / 2);   // standing on the frame
       x.shapes = {g};
       r = doc_->AddFixture(x);
       break;

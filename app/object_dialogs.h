@@ -31,7 +31,9 @@ class AddObjectDialog : public QDialog {
   // "yaw" [deg]; robot "urdf"; sensor "type" (combo ft|estimated), "mount" (combo, editable),
   // "force_noise" [N], "torque_noise" [Nm], "height" [mm], "cutoff_hz"; fixture "mount",
   // "material", "size_x/y/z" [mm] (one box standing on the frame); part "mass" [kg],
-  // "material", "size_x/y/z", "unc_x/unc_y" [mm], "unc_yaw" [deg]; tool "arm" (robot/arm);
+  // "material", "size_x/y/z", "unc_x/unc_y" [mm], "unc_yaw" [deg]; fixture and part "mesh"
+  // (a mesh file instead of the box), combos "mesh_units" (mm|m|in), "mesh_place" (bottom
+  // centre at the frame | file origin at the frame); tool "arm" (robot/arm);
   // material "stiffness" [N/mm], "damping" [N s/m], "friction".
   QLineEdit* field(const QString& name) const;
   QComboBox* combo(const QString& name) const;
@@ -44,6 +46,7 @@ class AddObjectDialog : public QDialog {
 
  private:
   QLineEdit* AddField(const QString& name, const QString& label, const QString& value);
+  void AddMeshFields();   // part and fixture: "mesh", "mesh_units", "mesh_place"
   QComboBox* AddCombo(const QString& name, const QString& label, const QStringList& items, bool editable);
   bool Number(const QString& name, double* v);
   bool Pose(Isometry3* X);

@@ -24,6 +24,8 @@
 #include <QValueAxis>
 
 #include "app/viewport.h"
+#include "backend/library/default_library.h"
+#include "backend/service/project_source.h"
 #include "station/errors.h"
 
 namespace fc::studio {
@@ -199,16 +201,20 @@ QLineSeries* RunPanel::series(const QString& name) const {
 
 EditResult RunPanel::Run() {
   if (controller_->busy()) return EditResult::Error("a run is going on: stop it first");
-  const std::string folder = doc_->project_folder();
+  const std::string folder = RunFolder();
   if (folder.empty()) {
-    const QString m = "open a project (a folder with project.xml) to run it";
+    const QString m = "open a project (a folder with project.xml), or save a station with an assembly graph, to run it";
     emit message(m, true);
     return EditResult::Error(m.toStdString());
   }
   if (doc_->dirty()) emit message("the station has unsaved edits: running the saved project", false);
   Project project;
   try {
-    project = LoadProject(folder);
+    // a station with an assembly graph and no project.xml is planned first (as forcecell run does)
+    SkillLibrary library = OpenLibrary(doc_->library_path());
+    const ProjectSource src = PlanIfGraphOnly(folder, library, (std::filesystem::path(folder) / ".planned").string());
+    if (src.planned) emit message("planned from the assembly graph: " + Q(src.path), false);
+    project = LoadProject(src.path);
   } catch (const InputError& e) {
     emit message(Q(e.what()), true);
     return EditResult::Error(e.what(), e.field());
@@ -231,6 +237,15 @@ EditResult RunPanel::Run() {
   return EditResult::Ok();
 }
 
+std::string RunPanel::RunFolder() const {
+  if (!doc_->project_folder().empty()) return doc_->project_folder();
+  // a saved station with an assembly graph: its folder, planned when run
+  if (!doc_->station_path().empty() && !doc_->spec().assembly.Empty() &&
+      IsGraphOnlyFolder(std::filesystem::path(doc_->station_path()).parent_path().string()))
+    return std::filesystem::path(doc_->station_path()).parent_path().string();
+  return "";
+}
+
 void RunPanel::Stop() {
   if (!controller_->busy()) return;
   controller_->Stop();
@@ -248,7 +263,7 @@ void RunPanel::StepOneState() { controller_->StepOneState(); }
 EditResult RunPanel::OpenReport() {
   if (controller_->busy() || !controller_->has_result())
     return EditResult::Error("no finished run: run the project first");
-  const std::string folder = doc_->project_folder().empty() ? controller_->project().folder : doc_->project_folder();
+  const std::string folder = RunFolder().empty() ? controller_->project().folder : RunFolder();
   const std::string dir =
       (std::filesystem::path(folder) / "reports" / ("seed-" + std::to_string(controller_->seed()))).string();
   try {
@@ -267,7 +282,7 @@ EditResult RunPanel::OpenReport() {
 void RunPanel::UpdateActions() {
   const bool busy = controller_->busy();
   const RunPhase p = controller_->phase();
-  run_->setEnabled(!busy && !doc_->project_folder().empty());
+  run_->setEnabled(!busy && !RunFolder().empty());
   stop_->setEnabled(busy);
   pause_->setEnabled(busy);
   pause_->setText(p == RunPhase::kPaused ? "Resume" : "Pause");
@@ -450,7 +465,7 @@ void RunPanel::OnFinished() {
   Rescale(t_end);
   // every step in the table; the state the run ended in stays shaded
   ShowStates(t_end, r.steps, r.logged_sensor);
-  if (r.outcome != "cancelled" && t_end > 0.0) last_end_[doc_->project_folder()] = t_end;
+  if (r.outcome != "cancelled" && t_end > 0.0) last_end_[RunFolder()] = t_end;
   const bool cancelled = r.outcome == "cancelled";
   progress_->setValue(cancelled ? progress_->value() : 1000);
   progress_->setFormat(QString("%1: t = %2 s").arg(cancelled ? "cancelled" : r.success ? "done" : "failed").arg(t_end, 0, 'f', 2));

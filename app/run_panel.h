@@ -79,6 +79,8 @@ class RunPanel : public QWidget {
   void ShowStates(double t, const std::vector<StepRecord>& steps, const std::string& sensor);
   void ShowActiveState(int active, double t, const std::vector<StepRecord>& steps, const std::string& sensor);
   void Rescale(double t_end);
+  // The project folder Run runs: the document's, or a saved graph-only station's folder.
+  std::string RunFolder() const;
 
   StudioDocument* doc_;
   Viewport* viewport_;

@@ -12,11 +12,13 @@
 
 #include <tinyxml2.h>
 
+#include "app/jog.h"
 #include "backend/library/assembly_planner.h"
 #include "backend/library/default_library.h"
 #include "backend/library/skill_library.h"
 #include "backend/library/station_capabilities.h"
 #include "station/errors.h"
+#include "station/mesh.h"
 #include "station/xml_util.h"
 
 namespace fc::studio {
@@ -70,6 +72,21 @@ StationModel ValidateStationSpec(const StationSpec& spec) {
                                                     : fs::path(spec.source_file).parent_path().string();
   ParseStationSpec(WriteStationSpec(spec), spec.source_file, base);
   return model;
+}
+
+ShapeSpec MeshShape(const std::string& file, double scale, bool bottom_centre) {
+  if (!(scale > 0)) throw InputError(file, 0, "scale", "must be > 0 (file units to m)");
+  const TriangleMesh mesh = LoadMesh(file);   // InputError naming the file
+  if (mesh.triangles.empty()) throw InputError(file, 0, "", "no triangles in the mesh");
+  Vector3 lo, hi;
+  Bounds(mesh, &lo, &hi);
+  ShapeSpec s;
+  s.kind = ShapeSpec::Kind::kMesh;
+  s.file = fs::absolute(file).lexically_normal().string();
+  s.scale = scale;
+  s.size = (hi - lo) * scale;
+  if (bottom_centre) s.X_BG.translation() = -Vector3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z()) * scale;
+  return s;
 }
 
 // ---- StudioDocument -------------------------------------------------------------------
@@ -373,6 +390,18 @@ EditResult StudioDocument::SetPartMass(const std::string& p, double m) {
 EditResult StudioDocument::SetPartPose(const std::string& p, const Isometry3& X) {
   return Run<SetPartPoseCommand>(this, p, X);
 }
+EditResult StudioDocument::SetArmConfiguration(const std::string& robot, const std::string& arm, const ArmVector& q) {
+  StationSpec s = spec_;
+  try {
+    CheckArmConfiguration(*model_, {robot, arm, ""}, q);
+    const int r = model_->FindRobot(robot);
+    s.robots[r].initial_q[arm] = std::vector<double>(q.data(), q.data() + q.size());
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  return Execute(new StationEditCommand(this, "Jog " + QString::fromStdString(robot + "/" + arm), std::move(s)));
+}
+
 EditResult StudioDocument::SetFixturePose(const std::string& f, const Isometry3& X) {
   return Run<SetFixturePoseCommand>(this, f, X);
 }

@@ -17,6 +17,7 @@
 #include <QUndoStack>
 
 #include "backend/library/skill_record.h"
+#include "station/kinematics.h"
 #include "station/station.h"
 
 namespace fc {
@@ -72,6 +73,12 @@ Vector3 RotationToRpy(const Matrix3& R);
 // compiled. Throws InputError.
 StationModel ValidateStationSpec(const StationSpec& spec);
 
+// A mesh file (STL, OBJ, DAE, glTF, ...: assimp) as a shape of a part or fixture: `scale`
+// takes the file's units to m (0.001 for mm). bottom_centre: shifted so the centre of the
+// bottom of its bounding box is at the object's frame (it stands on the frame), else at the
+// file's origin. InputError naming the file when it does not load or has no triangles.
+ShapeSpec MeshShape(const std::string& file, double scale, bool bottom_centre);
+
 class StudioDocument : public QObject {
   Q_OBJECT
 
@@ -120,6 +127,9 @@ class StudioDocument : public QObject {
   EditResult SetPartMass(const std::string& part, double mass_kg);
   EditResult SetPartPose(const std::string& part, const Isometry3& X_WP);
   EditResult SetFixturePose(const std::string& fixture, const Isometry3& X_MF);
+  // Jogging (app/jog.h): the arm's configuration in the station (its <initial q_deg>) [rad],
+  // refused outside the joint limits naming the joint.
+  EditResult SetArmConfiguration(const std::string& robot, const std::string& arm, const ArmVector& q);
 
   // Authoring a station from empty. Each object takes a name no other object has (the
   // station's one namespace). A robot's urdf may be "resource:robots/..." or a path

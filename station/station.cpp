@@ -8,6 +8,7 @@
 #include "forcecell/version.h"
 #include "station/errors.h"
 #include "station/kinematics.h"
+#include "station/mesh.h"
 #include "station/xml_util.h"
 
 namespace fc {
@@ -15,10 +16,27 @@ namespace {
 
 using xmlio::Element;
 
-ShapeSpec ParseShape(const Element& e) {
+ShapeSpec ParseShape(const Element& e, const std::string& base_dir) {
   ShapeSpec s;
   const std::string kind = e.Name();
-  if (kind == "box") {
+  if (kind == "mesh") {
+    // Loaded now: a file that does not load is this element's error, with its line.
+    e.AllowAttributes({"file", "scale", "xyz", "rpy_deg", "rgba", "collide"});
+    s.kind = ShapeSpec::Kind::kMesh;
+    s.file = ResolvePath(e.String("file"), base_dir);
+    s.scale = e.Number("scale", 1.0);
+    if (!(s.scale > 0)) e.Fail("@scale", "must be > 0 (file units to m: 0.001 for mm)");
+    TriangleMesh mesh;
+    try {
+      mesh = LoadMesh(s.file);
+    } catch (const InputError& err) {
+      e.Fail("@file", err.what());
+    }
+    if (mesh.triangles.empty()) e.Fail("@file", s.file + ": no triangles");
+    Vector3 lo, hi;
+    Bounds(mesh, &lo, &hi);
+    s.size = (hi - lo) * s.scale;
+  } else if (kind == "box") {
     e.AllowAttributes({"size", "xyz", "rpy_deg", "rgba", "collide"});
     s.kind = ShapeSpec::Kind::kBox;
     s.size = xmlio::ParseVector3(e.String("size").c_str(), e.file(), e.line(), e.path() + "/@size");
@@ -44,14 +62,14 @@ ShapeSpec ParseShape(const Element& e) {
   return s;
 }
 
-std::vector<ShapeSpec> ParseShapes(const Element& e) {
+std::vector<ShapeSpec> ParseShapes(const Element& e, const std::string& base_dir) {
   std::vector<ShapeSpec> shapes;
   for (const Element& c : e.Children()) {
     const std::string k = c.Name();
-    if (k == "box" || k == "cylinder" || k == "sphere" || k == "capsule")
-      shapes.push_back(ParseShape(c));
+    if (k == "box" || k == "cylinder" || k == "sphere" || k == "capsule" || k == "mesh")
+      shapes.push_back(ParseShape(c, base_dir));
   }
-  if (shapes.empty()) e.Fail("", "needs at least one <box>, <cylinder>, <sphere> or <capsule>");
+  if (shapes.empty()) e.Fail("", "needs at least one <box>, <cylinder>, <sphere>, <capsule> or <mesh>");
   return shapes;
 }
 
@@ -72,12 +90,12 @@ PoseUncertaintySpec ParseUncertainty(const Element& e) {
   return u;
 }
 
-std::vector<LatchSpec> ParseLatches(const Element& e) {
+std::vector<LatchSpec> ParseLatches(const Element& e, const std::string& base_dir) {
   std::vector<LatchSpec> latches;
   for (const Element& l : e.Children("latch")) {
     l.AllowAttributes({"name", "xyz", "rpy_deg", "axis", "stiffness", "damping", "preload",
                        "travel", "mass"});
-    l.AllowChildren({"box", "cylinder", "sphere", "capsule"});
+    l.AllowChildren({"box", "cylinder", "sphere", "capsule", "mesh"});
     LatchSpec L;
     L.name = l.String("name");
     for (const LatchSpec& o : latches)
@@ -96,7 +114,7 @@ std::vector<LatchSpec> ParseLatches(const Element& e) {
     if (L.preload < 0) l.Fail("@preload", "must be >= 0 N");
     if (!(L.travel > 0)) l.Fail("@travel", "must be > 0 m");
     if (!(L.mass > 0)) l.Fail("@mass", "must be > 0 kg");
-    L.shapes = ParseShapes(l);
+    L.shapes = ParseShapes(l, base_dir);
     L.line = l.line();
     latches.push_back(L);
   }
@@ -201,25 +219,25 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
   }
   for (const Element& e : root.Children("fixture")) {
     e.AllowAttributes({"name", "mount", "material", "xyz", "rpy_deg", "conveyor_velocity"});
-    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "latch", "uncertainty"});
+    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "mesh", "latch", "uncertainty"});
     FixtureSpec f;
     f.name = e.String("name");
     unique(e, f.name);
     f.mount = e.String("mount", "world");
     f.material = e.String("material");
     f.X_MF = e.Pose();
-    f.shapes = ParseShapes(e);
+    f.shapes = ParseShapes(e, base_dir);
     f.uncertainty = ParseUncertainty(e);
     f.conveyor_velocity = e.Vec3("conveyor_velocity", Vector3::Zero());
     if (f.IsConveyor() && f.mount != "world")
       e.Fail("@conveyor_velocity", "a conveyor is mounted on the world");
-    f.latches = ParseLatches(e);
+    f.latches = ParseLatches(e, base_dir);
     f.line = e.line();
     spec.fixtures.push_back(f);
   }
   for (const Element& e : root.Children("part")) {
     e.AllowAttributes({"name", "mass", "material", "xyz", "rpy_deg", "grip_torque"});
-    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "uncertainty", "latch"});
+    e.AllowChildren({"box", "cylinder", "sphere", "capsule", "mesh", "uncertainty", "latch"});
     PartSpec p;
     p.name = e.String("name");
     unique(e, p.name);
@@ -227,9 +245,9 @@ StationSpec ParseStationSpec(const std::string& xml, const std::string& file_lab
     if (p.mass <= 0) e.Fail("@mass", "must be positive");
     p.material = e.String("material");
     p.X_WP = e.Pose();
-    p.shapes = ParseShapes(e);
+    p.shapes = ParseShapes(e, base_dir);
     p.uncertainty = ParseUncertainty(e);
-    p.latches = ParseLatches(e);
+    p.latches = ParseLatches(e, base_dir);
     p.grip_torque = e.Number("grip_torque", 0.0);
     if (p.grip_torque < 0) e.Fail("@grip_torque", "must be >= 0 Nm (0 = the grip never slips)");
     p.line = e.line();
@@ -388,6 +406,21 @@ StationSpec LoadStationSpec(const std::string& path) {
                           std::filesystem::path(path).parent_path().string());
 }
 
+namespace {
+
+// A file below the station's folder as a path relative to it (the folder moves as a whole),
+// anything else as it is.
+std::string RelativeToStation(const std::string& file, const std::string& station_file) {
+  namespace fs = std::filesystem;
+  if (station_file.empty()) return file;
+  const fs::path dir = fs::absolute(fs::path(station_file).parent_path()).lexically_normal();
+  const fs::path rel = fs::path(file).lexically_normal().lexically_relative(dir);
+  if (rel.empty() || *rel.begin() == "..") return file;
+  return rel.string();
+}
+
+}  // namespace
+
 std::string WriteStationSpec(const StationSpec& spec) {
   using xmlio::FormatNumber;
   using xmlio::FormatPoseAttributes;
@@ -410,6 +443,10 @@ std::string WriteStationSpec(const StationSpec& spec) {
         case ShapeSpec::Kind::kCapsule:
           s << "<capsule radius=\"" << FormatNumber(g.size.x()) << "\" length=\""
             << FormatNumber(g.size.y()) << "\"";
+          break;
+        case ShapeSpec::Kind::kMesh:
+          s << "<mesh file=\"" << RelativeToStation(g.file, spec.source_file) << "\"";
+          if (g.scale != 1.0) s << " scale=\"" << FormatNumber(g.scale) << "\"";
           break;
       }
       s << " " << FormatPoseAttributes(g.X_BG) << " rgba=\"" << g.rgba << "\"";

@@ -31,10 +31,14 @@ struct MaterialSpec {
 
 // A primitive shape of a part or fixture, in the body's frame.
 struct ShapeSpec {
-  enum class Kind { kBox, kCylinder, kSphere, kCapsule };
+  enum class Kind { kBox, kCylinder, kSphere, kCapsule, kMesh };
   Kind kind = Kind::kBox;
   Vector3 size = Vector3::Zero();  // box: full extents; cylinder, capsule: (radius, length of
-                                   // the straight part, along z); sphere: r
+                                   // the straight part, along z); sphere: r; mesh: its
+                                   // bounding box's extents once scaled
+  std::string file;                // mesh: the mesh file (STL, OBJ, DAE, glTF, ...: assimp),
+                                   // resolved absolute
+  double scale = 1.0;              // mesh: file units -> m (0.001 for a file in mm)
   Isometry3 X_BG = Isometry3::Identity();
   std::string rgba = "0.6 0.6 0.6 1";
   bool collide = true;             // false: seen, not touched (e.g. a thread a <thread> models)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "station/errors.h"
+#include "station/mesh.h"
 
 namespace fc {
 namespace {
@@ -37,10 +38,43 @@ std::string ContactAttr(const MaterialSpec& m, double timestep) {
          " 1\" solimp=\"0.95 0.99 0.001\"";
 }
 
-std::string ShapeGeom(const ShapeSpec& s, const std::string& name, const std::string& extra) {
+// The cell's mesh shapes: each file loaded once (assimp, station/mesh.h) and given to MuJoCo
+// inline as an <asset> mesh, scaled to m. MuJoCo collides a mesh as its convex hull.
+class MeshAssets {
+ public:
+  const TriangleMesh& Load(const std::string& file) {
+    auto it = meshes_.find(file);
+    if (it == meshes_.end()) it = meshes_.emplace(file, LoadMesh(file)).first;
+    return it->second;
+  }
+  // The asset of geom `geom`'s mesh; returns its name.
+  std::string Add(const std::string& geom, const ShapeSpec& s) {
+    const TriangleMesh& m = Load(s.file);
+    const std::string name = geom + "/mesh";
+    xml_ << "    <mesh name=\"" << name << "\" vertex=\"";
+    for (size_t i = 0; i < m.vertices.size(); ++i) xml_ << (i ? " " : "") << Vec(m.vertices[i] * s.scale);
+    xml_ << "\" face=\"";
+    for (size_t i = 0; i < m.triangles.size(); ++i)
+      xml_ << (i ? " " : "") << m.triangles[i].x() << " " << m.triangles[i].y() << " " << m.triangles[i].z();
+    xml_ << "\"/>\n";
+    return name;
+  }
+  std::string Xml() const { return xml_.str(); }
+
+ private:
+  std::map<std::string, TriangleMesh> meshes_;
+  std::ostringstream xml_;
+};
+
+std::string ShapeGeom(const ShapeSpec& s, const std::string& name, const std::string& extra,
+                      MeshAssets* assets = nullptr) {
   std::ostringstream g;
   g << "<geom name=\"" << name << "\" ";
   switch (s.kind) {
+    case ShapeSpec::Kind::kMesh:
+      FC_DEMAND(assets != nullptr);
+      g << "type=\"mesh\" mesh=\"" << assets->Add(name, s) << "\" ";
+      break;
     case ShapeSpec::Kind::kBox:
       g << "type=\"box\" size=\"" << Vec(s.size / 2) << "\" ";
       break;
@@ -68,7 +102,7 @@ std::string ShapeGeom(const ShapeSpec& s, const std::string& name, const std::st
 // Snap latches of a fixture or part `owner`: spring-loaded slides resting preloaded against
 // their stop at q = 0, children of the owner's body.
 void EmitLatches(std::ostringstream& x, const std::string& owner, const std::vector<LatchSpec>& latches,
-                 const MaterialSpec& m, double dt, const std::string& indent) {
+                 const MaterialSpec& m, double dt, const std::string& indent, MeshAssets* assets) {
   for (const LatchSpec& L : latches) {
     const std::string name = owner + "/latch/" + L.name;
     x << indent << "<body name=\"" << name << "\" " << PoseAttr(L.X_FL) << ">\n"
@@ -83,7 +117,7 @@ void EmitLatches(std::ostringstream& x, const std::string& owner, const std::vec
     for (const ShapeSpec& s : L.shapes)
       x << indent << "  "
         << ShapeGeom(s, name + "/g" + std::to_string(g++),
-                     std::string(kEnvCollision) + " mass=\"0\" " + ContactAttr(m, dt));
+                     std::string(kEnvCollision) + " mass=\"0\" " + ContactAttr(m, dt), assets);
     x << indent << "</body>\n";
   }
 }
@@ -110,8 +144,10 @@ std::optional<ShapeSpec> ToShape(const Geometry& g) {
   return s;
 }
 
-double ShapeVolume(const ShapeSpec& s) {
+double ShapeVolume(const ShapeSpec& s, MeshAssets* assets) {
   switch (s.kind) {
+    case ShapeSpec::Kind::kMesh:
+      return std::abs(Volume(assets->Load(s.file))) * std::pow(s.scale, 3);
     case ShapeSpec::Kind::kBox:
       return s.size.prod();
     case ShapeSpec::Kind::kCylinder:
@@ -213,6 +249,7 @@ std::string GraspWeldName(const std::string& robot, const std::string& arm,
 
 std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
   std::ostringstream x;
+  MeshAssets meshes;
   const double dt = o.timestep;
   x << "<mujoco model=\"forcecell-cell\">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0\" "
@@ -282,8 +319,8 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
     for (const ShapeSpec& s : f.shapes)
       x << indent << "  "
         << ShapeGeom(s, "fixture/" + f.name + "/g" + std::to_string(k++),
-                     std::string(kEnvCollision) + " " + ContactAttr(m, dt));
-    EmitLatches(x, "fixture/" + f.name, f.latches, m, dt, indent + "  ");
+                     std::string(kEnvCollision) + " " + ContactAttr(m, dt), &meshes);
+    EmitLatches(x, "fixture/" + f.name, f.latches, m, dt, indent + "  ", &meshes);
     x << indent << "</body>\n";
   };
 
@@ -317,16 +354,17 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
   for (const PartSpec& p : st.spec.parts) {
     const MaterialSpec& m = st.Material(p.material);
     double volume = 0.0;
-    for (const ShapeSpec& s : p.shapes) volume += ShapeVolume(s);
+    for (const ShapeSpec& s : p.shapes) volume += ShapeVolume(s, &meshes);
     x << "    <body name=\"part/" << p.name << "\" " << PoseAttr(p.X_WP) << ">\n"
       << "      <freejoint name=\"part/" << p.name << "\"/>\n";
     int k = 0;
     for (const ShapeSpec& s : p.shapes)
       x << "      "
         << ShapeGeom(s, "part/" + p.name + "/g" + std::to_string(k++),
-                     std::string(kEnvCollision) + " mass=\"" + Num(p.mass * ShapeVolume(s) / volume) +
-                         "\" " + ContactAttr(m, dt));
-    EmitLatches(x, "part/" + p.name, p.latches, m, dt, "      ");
+                     std::string(kEnvCollision) + " mass=\"" + Num(p.mass * ShapeVolume(s, &meshes) / volume) +
+                         "\" " + ContactAttr(m, dt),
+                     &meshes);
+    EmitLatches(x, "part/" + p.name, p.latches, m, dt, "      ", &meshes);
     x << "    </body>\n";
   }
   x << "  </worldbody>\n";
@@ -362,7 +400,9 @@ std::string BuildCellMjcf(const StationModel& st, const MjcfOptions& o) {
     x << "    <force name=\"ft/" << s.name << "/force\" site=\"ft/" << s.name << "\"/>\n"
       << "    <torque name=\"ft/" << s.name << "/torque\" site=\"ft/" << s.name << "\"/>\n";
   }
-  x << "  </sensor>\n</mujoco>\n";
+  x << "  </sensor>\n";
+  if (const std::string a = meshes.Xml(); !a.empty()) x << "  <asset>\n" << a << "  </asset>\n";
+  x << "</mujoco>\n";
   return x.str();
 }
 

@@ -22,13 +22,17 @@
 #include <QTableWidget>
 #include <QTest>
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "app/assembly_graph_view.h"
 #include "app/assembly_tree.h"
 #include "app/main_window.h"
 #include "app/object_dialogs.h"
 #include "app/sequence_panel.h"
+#include "app/viewport.h"
+#include "backend/sim/sim_cell.h"
 #include "gui_test_env.h"
+#include "station/mesh.h"
 
 namespace fc::studio {
 namespace {
@@ -421,6 +425,57 @@ TEST_F(AssemblyDocksTest, SequenceDockSetsTheStepsSkillParameters) {
   const std::string path = (out / "sequence_parameters.png").string();
   ASSERT_TRUE(s->grab().save(QString::fromStdString(path)));
   std::cout << "screenshot: " << path << "\n";
+}
+
+TEST_F(AssemblyDocksTest, AMeshIsImportedAsAPartWithItsMassAndMaterial) {
+  // an STL in mm (a 30 x 20 x 12 mm block whose file origin is off its bottom centre)
+  const fs::path stl = dir / "bracket.stl";
+  WriteBinaryStl(stl.string(), Transform(MakeBox(Vector3(30, 20, 12)), Isometry3(Eigen::Translation3d(100, 50, 6))));
+  ASSERT_NE(w->action("import_mesh"), nullptr);
+  EXPECT_EQ(w->action("import_mesh")->shortcut(), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_I));
+  AddObjectDialog d(w->document(), NewObjectKind::kPart, w.get());
+  d.field("name")->setText("bracket");
+  d.field("mass")->setText("0.015");
+  d.combo("material")->setCurrentText("abs");
+  d.field("x")->setText("300");
+  d.field("y")->setText("250");
+  // a file that does not load: refused on the mesh field
+  d.field("mesh")->setText((dir / "nosuch.stl").string().c_str());
+  EXPECT_FALSE(d.Apply().ok);
+  EXPECT_TRUE(d.error().contains("nosuch.stl")) << d.error().toStdString();
+  EXPECT_TRUE(d.field("mesh")->styleSheet().contains("#ffe0e0"));
+  d.field("mesh")->setText(QString::fromStdString(stl.string()));
+  EXPECT_EQ(d.combo("mesh_units")->currentText(), "mm");
+  EXPECT_EQ(d.combo("mesh_place")->currentText(), "bottom centre at the frame");
+  const EditResult r = d.Apply();
+  ASSERT_TRUE(r.ok) << r.message;
+  const PartSpec* p = w->document()->model()->FindPart("bracket");
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->shapes.size(), 1u);
+  const ShapeSpec& g = p->shapes[0];
+  EXPECT_EQ(g.kind, ShapeSpec::Kind::kMesh);
+  EXPECT_DOUBLE_EQ(g.scale, 0.001);
+  EXPECT_TRUE(g.size.isApprox(Vector3(0.03, 0.02, 0.012), 1e-9)) << g.size.transpose();
+  // the bottom centre of its bounds at the part frame: the file's (100, 50, 0) mm moved to 0
+  EXPECT_TRUE(g.X_BG.translation().isApprox(Vector3(-0.1, -0.05, 0.0), 1e-9)) << g.X_BG.translation().transpose();
+  EXPECT_DOUBLE_EQ(p->mass, 0.015);
+  EXPECT_EQ(p->material, "abs");
+  // the simulated cell has it: its body weighs the mass; the viewport draws it
+  const auto cell = SimCell::Create(*w->document()->model());
+  const int body = mj_name2id(cell->mj(), mjOBJ_BODY, "part/bracket");
+  ASSERT_GE(body, 0);
+  EXPECT_NEAR(cell->mj()->body_mass[body], 0.015, 1e-12);
+  w->SelectItem({ItemKind::kPart, "bracket"});
+  w->viewport()->RenderNow();
+  QApplication::processEvents();
+  const fs::path out = FC_GUI_ARTIFACT_DIR;
+  fs::create_directories(out);
+  const std::string path = (out / "mesh_import.png").string();
+  ASSERT_TRUE(w->grab().save(QString::fromStdString(path)));
+  std::cout << "screenshot: " << path << "\n";
+  // undo removes it, as any add
+  w->document()->undo_stack()->undo();
+  EXPECT_EQ(w->document()->model()->FindPart("bracket"), nullptr);
 }
 
 TEST_F(AssemblyDocksTest, ScreenshotOfTheDocksIsNotBlank) {

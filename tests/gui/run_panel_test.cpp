@@ -398,5 +398,32 @@ TEST_F(RunPanelTest, RunWithoutAProjectIsRefused) {
   EXPECT_TRUE(w->status_message().contains("open a project")) << w->status_message().toStdString();
 }
 
+TEST(RunPanelGraphTest, ASavedStationWithAnAssemblyGraphIsPlannedAndRun) {
+  // authored in the studio: a station with an assembly graph and no project.xml (the stock
+  // snapfit-graph-yumi): Run plans it with the library, as forcecell run does, and runs it
+  testing::App();
+  const fs::path dir = fs::temp_directory_path() / ("fc_run_graph_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::copy(std::string(FC_SOURCE_DIR) + "/projects/snapfit-graph-yumi", dir, fs::copy_options::recursive);
+  ASSERT_FALSE(fs::exists(dir / "project.xml"));
+  MainWindow w(/*use_settings=*/false, /*interactive=*/false);
+  w.document()->SetLibraryPath((dir / "library.db").string());
+  ASSERT_TRUE(w.OpenProject(QString::fromStdString((dir / "station.xml").string())).ok);
+  RunPanel* p = w.run_panel();
+  EXPECT_TRUE(p->run_action()->isEnabled());
+  QStringList messages;
+  QObject::connect(p, &RunPanel::message, [&](const QString& m, bool) { messages << m; });
+  ASSERT_TRUE(p->Run().ok) << messages.join("; ").toStdString();
+  EXPECT_TRUE(messages.join("\n").contains("planned from the assembly graph")) << messages.join("; ").toStdString();
+  EXPECT_TRUE(fs::exists(dir / ".planned" / "project.xml"));
+  ASSERT_TRUE(WaitFor([&] { return !p->controller()->busy(); }, 600s));
+  const RunResult& r = p->controller()->result();
+  EXPECT_TRUE(r.success) << r.outcome;
+  int snaps = 0;
+  for (const StepRecord& s : r.steps) snaps += s.name == "snap";
+  EXPECT_EQ(snaps, 1);   // the planned snapfit ran through its snap
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace fc::studio

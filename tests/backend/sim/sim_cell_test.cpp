@@ -2,14 +2,18 @@
 // grasping. Every test fails on any MuJoCo warning (SimCellData::Tick throws).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <mujoco/mujoco.h>
+
 #include "backend/sim/sim_cell.h"
 #include "station/errors.h"
+#include "station/mesh.h"
 
 namespace fc {
 namespace {
@@ -291,6 +295,67 @@ TEST(SimCellTest, GripOnNothingIsReported) {
   d.Tick();
   while (!d.GripperSettled(arm)) d.Tick();
   EXPECT_FALSE(d.Holding(arm));
+}
+
+TEST(SimCellTest, AMeshPartRestsLikeTheSameBoxAndHasItsMass) {
+  // The same 40 x 30 x 20 mm block as an STL in mm (a mesh shape, scaled) and as a box: both
+  // stand on the table at half their height, and the mesh part weighs its mass.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("fc_mesh_part_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const Vector3 size_mm(40, 30, 20);
+  WriteBinaryStl((dir / "block.stl").string(), Transform(MakeBox(size_mm), Isometry3(Eigen::Translation3d(0, 0, 10))));
+  const auto rest_z = [&](const std::string& shape) {
+    const std::string body = std::string(kYumi) +
+                             "<material name=\"abs\" stiffness=\"0\" damping=\"0\" friction=\"0.4\"/>"
+                             "<part name=\"block\" mass=\"0.03\" material=\"abs\" xyz=\"0.35 0.2 0.0\">" +
+                             shape + "</part>";
+    const StationModel st =
+        CompileStation(ParseStationSpec("<station version=\"1\">" + body + "</station>", (dir / "station.xml").string(), dir.string()));
+    const auto cell = SimCell::Create(st);
+    SimCellData d(cell, 1);
+    d.Start();
+    for (int k = 0; k < 250; ++k) d.Tick();
+    const int block = mj_name2id(cell->mj(), mjOBJ_BODY, "part/block");
+    EXPECT_GE(block, 0);
+    return std::pair<double, double>(d.TruePartPose("block").translation().z(), cell->mj()->body_mass[block]);
+  };
+  // the mesh's origin is at its bottom (file z from 0 to 20 mm); the box is centred
+  const auto [z_mesh, m_mesh] = rest_z("<mesh file=\"block.stl\" scale=\"0.001\"/>");
+  const auto [z_box, m_box] = rest_z("<box size=\"0.04 0.03 0.02\" xyz=\"0 0 0.01\"/>");
+  EXPECT_NEAR(z_mesh, z_box, 2e-4);
+  EXPECT_NEAR(z_mesh, 0.0, 5e-4);   // the part frame (the block's bottom) on the table
+  EXPECT_NEAR(m_mesh, 0.03, 1e-9);
+  EXPECT_NEAR(m_box, 0.03, 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimCellTest, AMeshShapeIsParsedScaledAndWrittenBackRelative) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("fc_mesh_parse_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "meshes");
+  WriteBinaryStl((dir / "meshes" / "plate.stl").string(), MakeBox(Vector3(100, 60, 8)));
+  const std::string xml =
+      "<station version=\"1\">\n<material name=\"steel\" stiffness=\"0\" damping=\"0\" friction=\"0.4\"/>\n"
+      "<fixture name=\"plate\" mount=\"world\" material=\"steel\">\n"
+      "  <mesh file=\"meshes/plate.stl\" scale=\"0.001\" xyz=\"0 0 0.004\"/>\n</fixture>\n</station>\n";
+  const StationSpec spec = ParseStationSpec(xml, (dir / "station.xml").string(), dir.string());
+  ASSERT_EQ(spec.fixtures[0].shapes.size(), 1u);
+  const ShapeSpec& g = spec.fixtures[0].shapes[0];
+  EXPECT_EQ(g.kind, ShapeSpec::Kind::kMesh);
+  EXPECT_EQ(g.file, (dir / "meshes" / "plate.stl").string());
+  EXPECT_TRUE(g.size.isApprox(Vector3(0.1, 0.06, 0.008), 1e-9)) << g.size.transpose();
+  const std::string out = WriteStationSpec(spec);
+  EXPECT_NE(out.find("<mesh file=\"meshes/plate.stl\" scale=\"0.001\""), std::string::npos) << out;
+  EXPECT_NO_THROW(SimCell::Create(CompileStation(spec)));
+  // a file that is not there: the element's line and field
+  std::string bad = xml;
+  bad.replace(bad.find("meshes/plate.stl"), 16, "meshes/nosuch.stl");
+  try {
+    ParseStationSpec(bad, (dir / "station.xml").string(), dir.string());
+    FAIL() << "a missing mesh file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("station.xml:4: station/fixture[plate]/mesh/@file"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
