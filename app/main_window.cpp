@@ -8,6 +8,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDateTime>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -94,6 +95,13 @@ QIcon KindIcon(NewObjectKind k) {
       p.drawEllipse(QPointF(16, 16), 9, 9);
       p.drawLine(QPointF(16, 3), QPointF(16, 29));
       p.drawLine(QPointF(3, 16), QPointF(29, 16));
+      break;
+    case NewObjectKind::kShape:  // a box with a plus
+      p.setBrush(QColor("#aeb6c0"));
+      p.drawRect(QRectF(4, 10, 16, 16));
+      p.setPen(QPen(QColor("#24844a"), 2.6));
+      p.drawLine(QPointF(24, 4), QPointF(24, 14));
+      p.drawLine(QPointF(19, 9), QPointF(29, 9));
       break;
     case NewObjectKind::kMaterial:  // a swatch
       p.setBrush(QColor("#c9a26b"));
@@ -386,7 +394,8 @@ void MainWindow::BuildActions() {
                   Qt::Key_P},
         NewObject{NewObjectKind::kTool, "Add &Tool...", "Add a tool centre point on an arm's flange", Qt::Key_T},
         NewObject{NewObjectKind::kMaterial, "Add &Material...", "Add a contact material (stiffness, damping, friction)",
-                  Qt::Key_M}}) {
+                  Qt::Key_M},
+        NewObject{NewObjectKind::kShape, "Add S&hape...", "Add a box (or a mesh) to a part or fixture", Qt::Key_B}}) {
     const QKeySequence key(Qt::CTRL | Qt::ALT | n.key);
     QAction* a = station->addAction(KindIcon(n.kind), n.text, key, this, [this, k = n.kind] { AddObject(k); });
     a->setObjectName(QString("add_%1").arg(NewObjectKindName(n.kind)));
@@ -618,6 +627,8 @@ void MainWindow::AddObject(NewObjectKind kind, const QString& mesh_file) {
   if (!interactive_) return;   // tests drive AddObjectDialog and the document directly
   AddObjectDialog d(&doc_, kind, this);
   if (!mesh_file.isEmpty() && d.field("mesh") != nullptr) d.field("mesh")->setText(mesh_file);
+  if (kind == NewObjectKind::kShape && (selected_.kind == ItemKind::kPart || selected_.kind == ItemKind::kFixture))
+    d.combo("object")->setCurrentText(Q(selected_.name));   // on the selected object
   if (d.exec() != QDialog::Accepted) return;
   const QString what = QString("%1 %2").arg(NewObjectKindName(kind), Q(d.object_name()));
   ShowMessage("added " + what, false);

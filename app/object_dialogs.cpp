@@ -68,6 +68,7 @@ const char* NewObjectKindName(NewObjectKind k) {
     case NewObjectKind::kPart: return "part";
     case NewObjectKind::kTool: return "tool";
     case NewObjectKind::kMaterial: return "material";
+    case NewObjectKind::kShape: return "shape";
   }
   return "object";
 }
@@ -95,8 +96,20 @@ AddObjectDialog::AddObjectDialog(StudioDocument* doc, NewObjectKind kind, QWidge
     for (const MaterialSpec& x : s.materials) used |= Q(x.name) == name;
     if (!used) break;
   }
-  AddField("name", "Name", name);
+  if (kind != NewObjectKind::kShape) AddField("name", "Name", name);
   switch (kind) {
+    case NewObjectKind::kShape: {
+      QStringList objects;
+      for (const FixtureSpec& x : s.fixtures) objects << Q(x.name);
+      for (const PartSpec& x : s.parts) objects << Q(x.name);
+      AddCombo("object", "On", objects, false)->setToolTip("the part or fixture the shape is added to");
+      AddField("size_x", "Box x [mm]", "10");
+      AddField("size_y", "Box y [mm]", "10");
+      AddField("size_z", "Box z [mm]", "10");
+      AddField("rgba", "Colour (r g b a)", "0.55 0.58 0.62 1");
+      AddMeshFields();
+      break;
+    }
     case NewObjectKind::kRobot:
       AddCombo("urdf", "URDF",
                {"resource:robots/yumi/yumi.urdf", "resource:robots/irb140/irb140.urdf",
@@ -197,7 +210,10 @@ QComboBox* AddObjectDialog::combo(const QString& name) const {
   const auto it = combos_.find(name);
   return it == combos_.end() ? nullptr : it->second;
 }
-std::string AddObjectDialog::object_name() const { return field("name")->text().trimmed().toStdString(); }
+std::string AddObjectDialog::object_name() const {
+  if (kind_ == NewObjectKind::kShape) return combo("object")->currentText().toStdString();
+  return field("name")->text().trimmed().toStdString();
+}
 
 void AddObjectDialog::Refuse(const QString& text, const QString& field_name) {
   error_ = text;
@@ -335,6 +351,14 @@ EditResult AddObjectDialog::Apply() {
       r = doc_->AddTool(x);
       break;
     }
+    case NewObjectKind::kShape: {
+      ShapeSpec g;
+      if (!box(&g, "0.55 0.58 0.62 1")) return EditResult::Error(error_.toStdString());
+      g.rgba = field("rgba")->text().trimmed().toStdString();
+      g.X_BG = X * g.X_BG;   // the shape's pose on the object (a mesh's placement within it)
+      r = doc_->AddShape(name, g);
+      break;
+    }
     case NewObjectKind::kMaterial: {
       MaterialSpec x;
       x.name = name;
@@ -407,6 +431,9 @@ OperationDialog::OperationDialog(StudioDocument* doc, const std::string& id, QWi
   add_field("tolerance", "Tolerance [mm]", QString::number(op.tolerance * 1000.0));
   add_combo("skill", "Sensor skill", skills, op.skill);
   add_combo("sensor", "Sensor", sensors, op.sensor);
+  add_field("start_offset", "Skill start: relation shifted [mm]",
+            QString("%1 %2 %3").arg(op.start_offset.x() * 1000.0).arg(op.start_offset.y() * 1000.0).arg(op.start_offset.z() * 1000.0));
+  fields_["start_offset"]->setToolTip("x y z in the target frame's axes: where the skill starts, clear of the walls");
   const AssemblyGraspSpec* g = nullptr;
   for (const AssemblyGraspSpec& x : s.assembly.grasps)
     if (x.part == (op.moved.empty() ? (parts.isEmpty() ? std::string() : parts[0].toStdString()) : op.moved)) g = &x;
@@ -452,6 +479,16 @@ EditResult OperationDialog::Apply() {
   op.skill = text("skill");
   op.skill_version = 0;
   op.sensor = text("sensor");
+  {
+    const QStringList w = field("start_offset")->text().simplified().split(' ');
+    double v[3] = {};
+    for (int i = 0; i < 3; ++i) {
+      bool num = w.size() == 3;
+      if (num) v[i] = w[i].toDouble(&num);
+      if (!num) return refuse("Skill start [mm]: '" + field("start_offset")->text() + "' is not three numbers");
+    }
+    op.start_offset = Vector3(v[0], v[1], v[2]) * 1e-3;
+  }
   AssemblyGraspSpec g;
   g.part = op.moved;
   g.frame = text("grasp_frame");

@@ -18,7 +18,8 @@ class QLineEdit;
 
 namespace fc::studio {
 
-enum class NewObjectKind { kRobot, kSensor, kFixture, kPart, kTool, kMaterial };
+// kShape: one more shape (a box or a mesh) on an existing part or fixture.
+enum class NewObjectKind { kRobot, kSensor, kFixture, kPart, kTool, kMaterial, kShape };
 const char* NewObjectKindName(NewObjectKind k);
 
 class AddObjectDialog : public QDialog {
@@ -34,7 +35,8 @@ class AddObjectDialog : public QDialog {
   // "material", "size_x/y/z", "unc_x/unc_y" [mm], "unc_yaw" [deg]; fixture and part "mesh"
   // (a mesh file instead of the box), combos "mesh_units" (mm|m|in), "mesh_place" (bottom
   // centre at the frame | file origin at the frame); tool "arm" (robot/arm);
-  // material "stiffness" [N/mm], "damping" [N s/m], "friction".
+  // material "stiffness" [N/mm], "damping" [N s/m], "friction"; shape: combo "object" (the
+  // part or fixture it goes on, instead of "name"), "size_x/y/z", "rgba", the mesh fields.
   QLineEdit* field(const QString& name) const;
   QComboBox* combo(const QString& name) const;
 
@@ -69,7 +71,7 @@ class OperationDialog : public QDialog {
 
  public:
   OperationDialog(StudioDocument* doc, const std::string& id = {}, QWidget* parent = nullptr);
-  // "id", "tolerance" [mm]; combos "moved", "base", "part_frame", "target_frame", "skill",
+  // "id", "tolerance" [mm], "start_offset" ("x y z" [mm]); combos "moved", "base", "part_frame", "target_frame", "skill",
   // "sensor", "tool" (the grasp's tool), "grasp_frame".
   QLineEdit* field(const QString& name) const;
   QComboBox* combo(const QString& name) const;

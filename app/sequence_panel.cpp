@@ -119,7 +119,8 @@ void SequencePanel::ShowResult(const EditResult& r, const QString& ok_text) {
 
 EditResult SequencePanel::Generate() {
   const EditResult r = doc_->GenerateSequence();
-  ShowResult(r, QString("planned %1 steps").arg(doc_->sequence().steps.size()));
+  const size_t n = doc_->sequence().steps.size();
+  ShowResult(r, QString("planned %1 step%2").arg(n).arg(n == 1 ? "" : "s"));
   return r;
 }
 

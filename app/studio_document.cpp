@@ -640,6 +640,18 @@ EditResult StudioDocument::AddPart(const PartSpec& p) {
   return Execute(new AddObjectCommand(this, "part", p.name, std::move(s)));
 }
 
+EditResult StudioDocument::AddShape(const std::string& object, const ShapeSpec& shape) {
+  StationSpec s = spec_;
+  std::vector<ShapeSpec>* shapes = nullptr;
+  for (FixtureSpec& f : s.fixtures)
+    if (f.name == object) shapes = &f.shapes;
+  for (PartSpec& p : s.parts)
+    if (p.name == object) shapes = &p.shapes;
+  if (shapes == nullptr) return EditResult::Error("no part or fixture named '" + object + "'", "object");
+  shapes->push_back(shape);
+  return Execute(new AddObjectCommand(this, "shape on", object, std::move(s)));
+}
+
 EditResult StudioDocument::AddTool(const ToolSpec& t) {
   StationSpec s;
   try {

@@ -141,6 +141,8 @@ class StudioDocument : public QObject {
   EditResult AddFixture(const FixtureSpec& fixture);
   EditResult AddPart(const PartSpec& part);
   EditResult AddTool(const ToolSpec& tool);
+  // One more shape on part or fixture `object` (its pose in the object's frame).
+  EditResult AddShape(const std::string& object, const ShapeSpec& shape);
   // Removes the object of that name, whatever it is (material, robot, sensor, fixture, part,
   // frame, tool, thread). Refused while something refers to it: the message and the field
   // name the referrer (e.g. "fixture[corner_fixture]/@mount").

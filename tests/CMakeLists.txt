@@ -65,8 +65,10 @@ if(gui_test_srcs AND TARGET fc_studio)
   target_link_libraries(fc_gui_tests PRIVATE fc_studio Qt6::Test GTest::gtest GTest::gtest_main)
   target_compile_definitions(fc_gui_tests PRIVATE FC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FC_GUI_ARTIFACT_DIR="${PROJECT_BINARY_DIR}/test-artifacts/gui"
-    FC_STUDIO_PATH="$<TARGET_FILE:forcecell-studio>")
-  add_dependencies(fc_gui_tests forcecell-studio)
+    FC_STUDIO_PATH="$<TARGET_FILE:forcecell-studio>"
+    FC_CLI_PATH="$<TARGET_FILE:forcecell>")
+  add_dependencies(fc_gui_tests forcecell-studio forcecell)
   gtest_discover_tests(fc_gui_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    PROPERTIES TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_DATA_HOME=${PROJECT_BINARY_DIR}/test-data-home")
 endif()
