@@ -368,6 +368,14 @@ void MainWindow::BuildActions() {
   edit->addSeparator();
   QAction* a_frame = edit->addAction("Add &Frame", QKeySequence(Qt::CTRL | Qt::Key_F), this, [this] { AddFrame(); });
   a_frame->setObjectName("add_frame");
+  for (const bool face : {false, true}) {
+    QAction* a_snap = edit->addAction(face ? "Snap Frame to Face &Centre" : "Snap Frame to &Vertex",
+                                      QKeySequence(Qt::CTRL | Qt::SHIFT | (face ? Qt::Key_C : Qt::Key_V)), this,
+                                      [this, face] { SnapSelectedFrame(face); });
+    a_snap->setObjectName(face ? "snap_face" : "snap_vertex");
+    a_snap->setToolTip(QString("Move the selected frame's origin to the nearest %1 of its part or fixture")
+                           .arg(face ? "face centre" : "vertex"));
+  }
   a_frame->setToolTip("Add a frame on the selected part, fixture, sensor or frame (Ctrl+F)");
   QAction* a_remove = edit->addAction(st->standardIcon(QStyle::SP_TrashIcon), "&Remove Selected", QKeySequence::Delete,
                                       this, [this] { RemoveSelected(); });
@@ -608,6 +616,22 @@ void MainWindow::AddFrame() {
   ShowMessage(r.ok ? "added frame " + Q(f.name) + " on " + Q(f.attached_to) : Q(r.message), !r.ok);
   Log(r.ok ? "added frame " + Q(f.name) + " on " + Q(f.attached_to) : Q(r.message), !r.ok);
   if (r.ok) SelectItem({ItemKind::kFrame, f.name});
+}
+
+EditResult MainWindow::SnapSelectedFrame(bool to_face_centre) {
+  if (selected_.kind != ItemKind::kFrame) {
+    ShowMessage("select a frame on a part or fixture to snap it", true);
+    return EditResult::Error("no frame selected");
+  }
+  Vector3 p = Vector3::Zero();
+  const EditResult r = doc_.SnapFrame(selected_.name, to_face_centre, &p);
+  const QString text = r.ok ? QString("snapped %1 to the %2 at (%3, %4, %5) mm")
+                                  .arg(Q(selected_.name), to_face_centre ? "face centre" : "vertex")
+                                  .arg(p.x() * 1000.0, 0, 'f', 2).arg(p.y() * 1000.0, 0, 'f', 2).arg(p.z() * 1000.0, 0, 'f', 2)
+                            : Q(r.message);
+  ShowMessage(text, !r.ok);
+  Log(text, !r.ok);
+  return r;
 }
 
 EditResult MainWindow::RemoveSelected() {

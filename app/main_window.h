@@ -76,6 +76,8 @@ class MainWindow : public QMainWindow {
   void AddObject(NewObjectKind kind, const QString& mesh_file = {});
   // Removes the selected station object through the document.
   EditResult RemoveSelected();
+  // Edit > Snap Frame to Vertex / Face Centre on the selected frame.
+  EditResult SnapSelectedFrame(bool to_face_centre);
   QString status_message() const;
   QString cursor_text() const;
 

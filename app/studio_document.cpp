@@ -13,6 +13,7 @@
 #include <tinyxml2.h>
 
 #include "app/jog.h"
+#include "app/snapping.h"
 #include "backend/library/assembly_planner.h"
 #include "backend/library/default_library.h"
 #include "backend/library/skill_library.h"
@@ -390,6 +391,33 @@ EditResult StudioDocument::SetPartMass(const std::string& p, double m) {
 EditResult StudioDocument::SetPartPose(const std::string& p, const Isometry3& X) {
   return Run<SetPartPoseCommand>(this, p, X);
 }
+EditResult StudioDocument::SnapFrame(const std::string& name, bool to_face_centre, Vector3* snapped) {
+  const FrameSpec* f = model_->FindFrame(name);
+  if (f == nullptr) return EditResult::Error("no frame named '" + name + "'", "frame");
+  Isometry3 X_OF;
+  const std::string object = FrameObject(*model_, name, &X_OF);
+  if (object.empty())
+    return EditResult::Error("frame '" + name + "' is not on a part or fixture: nothing to snap to",
+                             "frame[" + name + "]/@attached_to");
+  std::vector<Vector3> points;
+  try {
+    points = SnapPoints(spec_, object, to_face_centre ? SnapKind::kFaceCentre : SnapKind::kVertex);
+  } catch (const InputError& e) {
+    return EditResult::Error(e.what(), e.field());
+  }
+  if (points.empty()) return EditResult::Error("'" + object + "' has nothing to snap to");
+  const Vector3 p = X_OF.translation();
+  Vector3 best = points.front();
+  for (const Vector3& q : points)
+    if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
+  // X_OF = X_OA X_AF: the parent's pose in the object stays, the frame's origin moves
+  const Isometry3 X_OA = X_OF * f->X_AF.inverse();
+  Isometry3 X_OF_new = X_OF;
+  X_OF_new.translation() = best;
+  if (snapped != nullptr) *snapped = best;
+  return MoveFrame(name, X_OA.inverse() * X_OF_new);
+}
+
 EditResult StudioDocument::SetArmConfiguration(const std::string& robot, const std::string& arm, const ArmVector& q) {
   StationSpec s = spec_;
   try {

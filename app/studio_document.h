@@ -124,6 +124,10 @@ class StudioDocument : public QObject {
   EditResult RenameFrame(const std::string& old_name, const std::string& new_name);
   EditResult SetFrameAttachment(const std::string& name, const std::string& attached_to);
   EditResult MoveFrame(const std::string& name, const Isometry3& X_AF);
+  // Moves the frame's origin (its orientation kept) to the nearest vertex or face centre of
+  // the part or fixture it is on (app/snapping.h); one undoable move. `snapped`: the point,
+  // in that object's frame.
+  EditResult SnapFrame(const std::string& name, bool to_face_centre, Vector3* snapped = nullptr);
   EditResult SetPartMass(const std::string& part, double mass_kg);
   EditResult SetPartPose(const std::string& part, const Isometry3& X_WP);
   EditResult SetFixturePose(const std::string& fixture, const Isometry3& X_MF);

@@ -29,6 +29,7 @@
 #include "app/main_window.h"
 #include "app/object_dialogs.h"
 #include "app/sequence_panel.h"
+#include "app/snapping.h"
 #include "app/viewport.h"
 #include "backend/sim/sim_cell.h"
 #include "gui_test_env.h"
@@ -473,6 +474,17 @@ TEST_F(AssemblyDocksTest, AMeshIsImportedAsAPartWithItsMassAndMaterial) {
   const std::string path = (out / "mesh_import.png").string();
   ASSERT_TRUE(w->grab().save(QString::fromStdString(path)));
   std::cout << "screenshot: " << path << "\n";
+  // its vertices and face centres snap frames: the block's corners, bottom-centred
+  const std::vector<Vector3> v = SnapPoints(w->document()->spec(), "bracket", SnapKind::kVertex);
+  EXPECT_EQ(v.size(), 8u);
+  bool corner = false;
+  for (const Vector3& q : v) corner |= q.isApprox(Vector3(0.015, 0.01, 0.012), 1e-9);
+  EXPECT_TRUE(corner);
+  const std::vector<Vector3> c = SnapPoints(w->document()->spec(), "bracket", SnapKind::kFaceCentre);
+  ASSERT_EQ(c.size(), 6u);   // its six planes (two triangles each)
+  bool top = false;
+  for (const Vector3& q : c) top |= q.isApprox(Vector3(0, 0, 0.012), 1e-9);
+  EXPECT_TRUE(top);   // the top face's centre
   // undo removes it, as any add
   w->document()->undo_stack()->undo();
   EXPECT_EQ(w->document()->model()->FindPart("bracket"), nullptr);

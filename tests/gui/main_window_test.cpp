@@ -336,5 +336,44 @@ TEST_F(MainWindowTest, AutosavesOnATimerAndOffersTheRecoveryOnOpen) {
   fs::remove_all(dir);
 }
 
+TEST_F(MainWindowTest, FramesSnapToTheVerticesAndFaceCentresOfTheirObject) {
+  StudioDocument* d = w->document();
+  // box_corner on the 40 mm gray box, moved off its corner, snaps back to it
+  Isometry3 X = Frame(d, "box_corner").X_AF;
+  X.translation() = Vector3(0.018, -0.017, -0.015);
+  ASSERT_TRUE(d->MoveFrame("box_corner", X).ok);
+  w->SelectItem({ItemKind::kFrame, "box_corner"});
+  ASSERT_NE(w->action("snap_vertex"), nullptr);
+  w->action("snap_vertex")->trigger();
+  EXPECT_TRUE(Frame(d, "box_corner").X_AF.translation().isApprox(Vector3(0.02, -0.02, -0.02), 1e-15));
+  EXPECT_TRUE(Frame(d, "box_corner").X_AF.linear().isApprox(X.linear(), 1e-15));   // orientation kept
+  // to the nearest face centre: the top of the box
+  X.translation() = Vector3(0.005, 0.003, 0.018);
+  ASSERT_TRUE(d->MoveFrame("box_corner", X).ok);
+  w->action("snap_face")->trigger();
+  EXPECT_TRUE(Frame(d, "box_corner").X_AF.translation().isApprox(Vector3(0, 0, 0.02), 1e-15));
+  d->undo_stack()->undo();   // one undoable move
+  EXPECT_TRUE(Frame(d, "box_corner").X_AF.translation().isApprox(Vector3(0.005, 0.003, 0.018), 1e-15));
+  // a frame on a frame on the fixture: snapped to the fixture's plate corner (50, 50, 8) mm,
+  // its parent kept: where it ends up in the world is the fixture's pose times that point
+  const Isometry3 X_FC = Frame(d, "fixture_corner").X_AF;   // on corner_fixture
+  Isometry3 Y = Frame(d, "fixture_approach").X_AF;
+  Y.translation() = X_FC.inverse() * Vector3(0.047, 0.046, 0.012);
+  ASSERT_TRUE(d->MoveFrame("fixture_approach", Y).ok);
+  Vector3 p;
+  ASSERT_TRUE(d->SnapFrame("fixture_approach", false, &p).ok);
+  EXPECT_TRUE(p.isApprox(Vector3(0.05, 0.05, 0.008), 1e-12)) << p.transpose();
+  EXPECT_TRUE((X_FC * Frame(d, "fixture_approach").X_AF.translation()).isApprox(Vector3(0.05, 0.05, 0.008), 1e-12));
+  EXPECT_EQ(Frame(d, "fixture_approach").attached_to, "fixture_corner");
+  // a world frame has nothing to snap to: refused naming the field
+  FrameSpec f;
+  f.name = "free";
+  f.attached_to = "world";
+  ASSERT_TRUE(d->AddFrame(f).ok);
+  const EditResult r = d->SnapFrame("free", false);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.field, "frame[free]/@attached_to");
+}
+
 }  // namespace
 }  // namespace fc::studio
