@@ -19,7 +19,6 @@
 #include "backend/library/skill_library.h"
 #include "backend/library/station_capabilities.h"
 #include "station/errors.h"
-#include "station/mesh.h"
 #include "station/xml_util.h"
 
 namespace fc::studio {
@@ -77,16 +76,9 @@ StationModel ValidateStationSpec(const StationSpec& spec) {
 
 ShapeSpec MeshShape(const std::string& file, double scale, bool bottom_centre) {
   if (!(scale > 0)) throw InputError(file, 0, "scale", "must be > 0 (file units to m)");
-  const TriangleMesh mesh = LoadMesh(file);   // InputError naming the file
-  if (mesh.triangles.empty()) throw InputError(file, 0, "", "no triangles in the mesh");
-  Vector3 lo, hi;
-  Bounds(mesh, &lo, &hi);
-  ShapeSpec s;
-  s.kind = ShapeSpec::Kind::kMesh;
-  s.file = fs::absolute(file).lexically_normal().string();
-  s.scale = scale;
-  s.size = (hi - lo) * scale;
-  if (bottom_centre) s.X_BG.translation() = -Vector3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z()) * scale;
+  Vector3 lo;
+  ShapeSpec s = LoadMeshShape(fs::absolute(file).lexically_normal().string(), scale, &lo);
+  if (bottom_centre) s.X_BG.translation() = -Vector3(lo.x() + 0.5 * s.size.x(), lo.y() + 0.5 * s.size.y(), lo.z());
   return s;
 }
 

@@ -22,20 +22,13 @@ ShapeSpec ParseShape(const Element& e, const std::string& base_dir) {
   if (kind == "mesh") {
     // Loaded now: a file that does not load is this element's error, with its line.
     e.AllowAttributes({"file", "scale", "xyz", "rpy_deg", "rgba", "collide"});
-    s.kind = ShapeSpec::Kind::kMesh;
-    s.file = ResolvePath(e.String("file"), base_dir);
-    s.scale = e.Number("scale", 1.0);
-    if (!(s.scale > 0)) e.Fail("@scale", "must be > 0 (file units to m: 0.001 for mm)");
-    TriangleMesh mesh;
+    const double scale = e.Number("scale", 1.0);
+    if (!(scale > 0)) e.Fail("@scale", "must be > 0 (file units to m: 0.001 for mm)");
     try {
-      mesh = LoadMesh(s.file);
+      s = LoadMeshShape(ResolvePath(e.String("file"), base_dir), scale);
     } catch (const InputError& err) {
       e.Fail("@file", err.what());
     }
-    if (mesh.triangles.empty()) e.Fail("@file", s.file + ": no triangles");
-    Vector3 lo, hi;
-    Bounds(mesh, &lo, &hi);
-    s.size = (hi - lo) * s.scale;
   } else if (kind == "box") {
     e.AllowAttributes({"size", "xyz", "rpy_deg", "rgba", "collide"});
     s.kind = ShapeSpec::Kind::kBox;
@@ -133,6 +126,20 @@ std::string ResolvePath(const std::string& path, const std::string& base_dir) {
   const std::filesystem::path p(path);
   if (p.is_absolute()) return path;
   return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+ShapeSpec LoadMeshShape(const std::string& file, double scale, Vector3* lower) {
+  const TriangleMesh mesh = LoadMesh(file);   // InputError naming the file
+  if (mesh.triangles.empty()) throw InputError(file, 0, "", "no triangles in the mesh");
+  Vector3 lo, hi;
+  Bounds(mesh, &lo, &hi);
+  ShapeSpec s;
+  s.kind = ShapeSpec::Kind::kMesh;
+  s.file = file;
+  s.scale = scale;
+  s.size = (hi - lo) * scale;
+  if (lower != nullptr) *lower = lo * scale;
+  return s;
 }
 
 StationSpec ParseStationSpec(const std::string& xml, const std::string& file_label,

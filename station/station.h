@@ -290,4 +290,9 @@ StationModel CompileStation(StationSpec spec);
 // build's default) and other relative paths against base_dir.
 std::string ResolvePath(const std::string& path, const std::string& base_dir);
 
+// A mesh file (assimp: STL, OBJ, DAE, glTF, ...) as a shape: kind kMesh, the file, `scale`
+// (file units -> m) and size = its scaled bounds' extents; the scaled bounds' lower corner in
+// *lower when given. InputError naming the file when it does not load or has no triangles.
+ShapeSpec LoadMeshShape(const std::string& file, double scale, Vector3* lower = nullptr);
+
 }  // namespace fc
