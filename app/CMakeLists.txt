@@ -10,7 +10,7 @@ add_library(fc_studio STATIC
   assembly_tree.cpp assembly_graph_view.cpp sequence_panel.cpp object_dialogs.cpp
   assembly_tree.h assembly_graph_view.h sequence_panel.h object_dialogs.h
   run_controller.cpp run_panel.cpp run_controller.h run_panel.h
-  jog.cpp jog_panel.cpp jog.h jog_panel.h snapping.cpp snapping.h)
+  jog.cpp jog_panel.cpp jog.h jog_panel.h snapping.cpp snapping.h gizmo.cpp gizmo.h)
 fc_target_defaults(fc_studio)
 # fc_render first on the link line (STACK-NOTES "Rendering": OSMesa before Qt's libOpenGL)
 target_link_libraries(fc_studio PUBLIC fc_render fc_sim fc_station tinyxml2::tinyxml2 Qt6::Widgets)

@@ -22,6 +22,7 @@
 #include <QPixmap>
 #include <QPlainTextEdit>
 #include <QScrollArea>
+#include <QFileInfo>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -173,6 +174,12 @@ MainWindow::MainWindow(bool use_settings, bool interactive, QWidget* parent)
     QSettings s;
     restoreGeometry(s.value("window/geometry").toByteArray());
     restoreState(s.value("window/state").toByteArray());
+    recent_ = s.value("recent_projects").toStringList();
+    UpdateRecentMenu();
+    render::NamedView v = render::NamedView::kIso;
+    if (render::ParseNamedView(s.value("view/named", "iso").toString().toStdString(), &v)) SetView(v);
+    SetHandle(s.value("viewport/handle_mode").toString() == "rotate" ? GizmoMode::kRotate : GizmoMode::kMove,
+              s.value("viewport/handle_space").toString() == "local" ? GizmoSpace::kLocal : GizmoSpace::kWorld);
   }
   tree_->expandAll();
   FitTreeColumns();
@@ -335,6 +342,9 @@ void MainWindow::BuildActions() {
                                                    {}, "forcecell (project.xml station.xml *.xml)");
     if (!f.isEmpty()) OpenProject(f);
   });
+  recent_menu_ = file->addMenu("Open &Recent");
+  recent_menu_->setObjectName("file_recent");
+  UpdateRecentMenu();
   QAction* a_save = file->addAction(st->standardIcon(QStyle::SP_DialogSaveButton), "&Save", QKeySequence::Save,
                                     this, [this] {
     if (doc_.station_path().empty()) {
@@ -363,6 +373,13 @@ void MainWindow::BuildActions() {
   QAction* a_redo = doc_.undo_stack()->createRedoAction(this, "&Redo");
   a_redo->setShortcut(QKeySequence::Redo);
   a_redo->setIcon(st->standardIcon(QStyle::SP_ArrowForward));
+  // the toolbar says Undo / Redo; the menu and the tooltip say what ("Undo Move gray_box")
+  a_undo->setIconText("Undo");
+  a_redo->setIconText("Redo");
+  connect(doc_.undo_stack(), &QUndoStack::indexChanged, this, [this, a_undo, a_redo] {
+    a_undo->setToolTip(a_undo->text().remove('&'));
+    a_redo->setToolTip(a_redo->text().remove('&'));
+  });
   edit->addAction(a_undo);
   edit->addAction(a_redo);
   edit->addSeparator();
@@ -481,6 +498,43 @@ void MainWindow::BuildActions() {
     view_actions_[static_cast<int>(v.view)] = a;
     tb->addAction(a);
   }
+  view->addSeparator();
+  tb->addSeparator();
+  auto* handles = new QActionGroup(this);
+  struct H {
+    const char* text;
+    const char* icon_text;
+    const char* name;
+    Qt::Key key;
+    const char* tip;
+  };
+  const H hs[3] = {{"&Move Handle", "Move", "view_handle_move", Qt::Key_W,
+                    "Move handle on the selection: drag an arrow to move along it (Ctrl: 5 mm steps) (W)"},
+                   {"&Rotate Handle", "Rotate", "view_handle_rotate", Qt::Key_E,
+                    "Rotate handle on the selection: drag a ring to turn about its axis (Ctrl: 15 deg steps) (E)"},
+                   {"Handle in &Local Axes", "Local", "view_handle_local", Qt::Key_L,
+                    "The handle's axes: the object's own (checked) or the world's (L)"}};
+  for (int i = 0; i < 3; ++i) {
+    QAction* a = view->addAction(hs[i].text);
+    a->setObjectName(hs[i].name);
+    a->setIconText(hs[i].icon_text);
+    a->setShortcut(QKeySequence(hs[i].key));
+    a->setToolTip(hs[i].tip);
+    a->setCheckable(true);
+    if (i < 2) handles->addAction(a);
+    handle_actions_[i] = a;
+    tb->addAction(a);
+  }
+  handle_actions_[0]->setChecked(true);
+  connect(handle_actions_[0], &QAction::triggered, this, [this] {
+    SetHandle(GizmoMode::kMove, viewport_->gizmo_space());
+  });
+  connect(handle_actions_[1], &QAction::triggered, this, [this] {
+    SetHandle(GizmoMode::kRotate, viewport_->gizmo_space());
+  });
+  connect(handle_actions_[2], &QAction::triggered, this, [this](bool local) {
+    SetHandle(viewport_->gizmo_mode(), local ? GizmoSpace::kLocal : GizmoSpace::kWorld);
+  });
   menuBar()->addMenu("&Help")->addAction("&About", this, [this] {
     QMessageBox::about(this, "forcecell studio",
                        "forcecell studio: the station editor of forcecell, force-controlled robotic assembly.");
@@ -523,9 +577,9 @@ EditResult MainWindow::OpenProject(const QString& path) {
           .arg(s.frames.size())
           .arg(s.tools.size()));
   if (!viewport_->scene_error().empty()) Log(Q(viewport_->scene_error()), true);
-  viewport_->SetView(render::NamedView::kIso);
+  viewport_->SetView(view_);
   ShowMessage("opened " + Q(doc_.DisplayName()), false);
-  if (use_settings_) QSettings().setValue("last_project", path);
+  RememberProject(path);
   OfferRecovery();
   return r;
 }
@@ -562,9 +616,48 @@ EditResult MainWindow::SaveProjectAs(const QString& folder) {
   const EditResult r = doc_.SaveAs(folder.toStdString());
   ShowMessage(r.ok ? "saved " + Q(doc_.station_path()) : Q(r.message), !r.ok);
   Log(r.ok ? "saved " + Q(doc_.station_path()) : Q(r.message), !r.ok);
-  if (r.ok && use_settings_)
-    QSettings().setValue("last_project", Q(doc_.project_folder().empty() ? doc_.station_path() : doc_.project_folder()));
+  if (r.ok) RememberProject(Q(doc_.project_folder().empty() ? doc_.station_path() : doc_.project_folder()));
   return r;
+}
+
+void MainWindow::RememberProject(const QString& path) {
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  recent_.removeAll(abs);
+  recent_.prepend(abs);
+  while (recent_.size() > kRecentProjects) recent_.removeLast();
+  UpdateRecentMenu();
+  if (!use_settings_) return;
+  QSettings s;
+  s.setValue("last_project", abs);
+  s.setValue("recent_projects", recent_);
+}
+
+void MainWindow::UpdateRecentMenu() {
+  if (!recent_menu_) return;
+  recent_menu_->clear();
+  for (int i = 0; i < recent_.size(); ++i) {
+    const QString path = recent_[i];
+    QAction* a = recent_menu_->addAction(QString("&%1  %2").arg(i + 1).arg(path), this, [this, path] {
+      if (MaybeDiscard()) OpenProject(path);
+    });
+    const bool there = std::filesystem::exists(path.toStdString());
+    a->setEnabled(there);
+    a->setToolTip(there ? path : path + " (no longer there)");
+  }
+  recent_menu_->setEnabled(!recent_.isEmpty());
+}
+
+void MainWindow::SetHandle(GizmoMode mode, GizmoSpace space) {
+  viewport_->SetGizmoMode(mode);
+  viewport_->SetGizmoSpace(space);
+  if (handle_actions_[0]) {
+    handle_actions_[mode == GizmoMode::kMove ? 0 : 1]->setChecked(true);
+    handle_actions_[2]->setChecked(space == GizmoSpace::kLocal);
+  }
+  if (!use_settings_) return;
+  QSettings s;
+  s.setValue("viewport/handle_mode", mode == GizmoMode::kMove ? "move" : "rotate");
+  s.setValue("viewport/handle_space", space == GizmoSpace::kLocal ? "local" : "world");
 }
 
 void MainWindow::OpenLastProject() {
@@ -574,7 +667,10 @@ void MainWindow::OpenLastProject() {
 
 void MainWindow::SetView(render::NamedView view) {
   if (QAction* a = view_actions_[static_cast<int>(view)]) a->setChecked(true);
+  view_ = view;
   viewport_->SetView(view);
+  static const char* kNames[] = {"iso", "front", "top", "side"};
+  if (use_settings_) QSettings().setValue("view/named", kNames[static_cast<int>(view)]);
 }
 
 void MainWindow::SelectItem(const ItemRef& item) {

@@ -6,13 +6,15 @@
 // Stop Shift+F5, Open report), Edit
 // (Undo, Redo, Add frame, Remove selected), Station (Add robot, sensor, fixture, part, tool,
 // material: dialogs in mm and degrees), Assembly (Add operation, Generate sequence), View
-// (front, top, iso, side: keys 1-4); the status bar shows the units and the world point
+// (front, top, iso, side: keys 1-4; the selection's move/rotate handle: W, E, L for local
+// axes); the status bar shows the units and the world point
 // under the cursor. The slots only call the document, the models and the viewport.
 
 #include <chrono>
 
 #include <QMainWindow>
 
+#include "app/gizmo.h"
 #include "app/object_dialogs.h"
 #include "app/station_tree_model.h"
 #include "app/studio_document.h"
@@ -20,6 +22,7 @@
 
 class QAction;
 class QLabel;
+class QMenu;
 class QPlainTextEdit;
 class QTimer;
 class QTreeView;
@@ -42,7 +45,8 @@ class MainWindow : public QMainWindow {
   // Unsaved edits are autosaved this often (StudioDocument::Autosave).
   static constexpr std::chrono::milliseconds kAutosavePeriod{30000};
 
-  // use_settings: remember geometry and the last project in QSettings (off in tests);
+  // use_settings: remember in QSettings (off in tests) the window's geometry and docks, the
+  // last and the recent projects (File > Open Recent), the view and the handle's mode;
   // interactive: ask before discarding unsaved edits (off in tests and --screenshot).
   explicit MainWindow(bool use_settings = true, bool interactive = true, QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -55,6 +59,11 @@ class MainWindow : public QMainWindow {
   void SelectItem(const ItemRef& item);
   ItemRef selected() const { return selected_; }
   void OpenLastProject();
+  // The selection's handle in the viewport (View menu, W / E / L), remembered.
+  void SetHandle(GizmoMode mode, GizmoSpace space);
+  // Projects opened or saved, most recent first (at most kRecentProjects).
+  static constexpr int kRecentProjects = 8;
+  QStringList recent_projects() const { return recent_; }
 
   StudioDocument* document() { return &doc_; }
   StationTreeModel* tree_model() { return tree_model_; }
@@ -100,6 +109,8 @@ class MainWindow : public QMainWindow {
   void OnTreeSelection();
   void AddFrame();
   void OnPanelMessage(const QString& text, bool error);
+  void RememberProject(const QString& path);
+  void UpdateRecentMenu();
 
   bool use_settings_, interactive_;
   StudioDocument doc_;
@@ -119,6 +130,10 @@ class MainWindow : public QMainWindow {
   QLabel* units_;
   ItemRef selected_;
   QAction* view_actions_[4] = {};   // indexed by render::NamedView
+  render::NamedView view_ = render::NamedView::kIso;   // the view a project opens in
+  QAction* handle_actions_[3] = {};   // move, rotate, local axes
+  QMenu* recent_menu_ = nullptr;
+  QStringList recent_;
   bool resetting_ = false;
   QTimer* autosave_timer_ = nullptr;   // StudioDocument::Autosave every kAutosavePeriod
 };

@@ -9,6 +9,7 @@
 
 #include "app/run_controller.h"
 #include "app/studio_document.h"
+#include "app/snapping.h"
 #include "backend/render/cell_scene.h"
 
 namespace fc::studio {
@@ -17,15 +18,9 @@ std::optional<Vector3> PointUnderPixel(const mjModel* m, const mjData* d,
                                        const render::OrbitCamera& c, int width, int height,
                                        double x, double y, int* body) {
   if (m == nullptr || d == nullptr || width <= 0 || height <= 0) return std::nullopt;
-  // MuJoCo's free camera (mjv_updateCamera) and the frustum Renderer::Project inverts
-  const double az = c.azimuth_deg * M_PI / 180.0, el = c.elevation_deg * M_PI / 180.0;
-  const Vector3 f(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  const Vector3 u(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el));
-  const Vector3 r = f.cross(u);
-  const Vector3 eye = c.lookat - c.distance * f;
-  const double t = std::tan(0.5 * m->vis.global.fovy * M_PI / 180.0);
-  const double aspect = static_cast<double>(width) / height;
-  const Vector3 dir = (f + (2.0 * x / width - 1.0) * t * aspect * r + (1.0 - 2.0 * y / height) * t * u).normalized();
+  PixelView v{c, m->vis.global.fovy, width, height};
+  Vector3 eye, dir;
+  v.Ray(x, y, &eye, &dir);
   mjtNum pnt[3] = {eye.x(), eye.y(), eye.z()}, vec[3] = {dir.x(), dir.y(), dir.z()};
   const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};   // mjv_defaultOption's visible groups
   int geom = -1;
@@ -52,6 +47,28 @@ ItemRef ItemOfBody(const SimCell& cell, const mjModel* m, int body) {
   return {};
 }
 
+EditResult MoveItemInWorld(StudioDocument* doc, const ItemRef& item, const Isometry3& X_WO_before,
+                           const Isometry3& X_WO_after) {
+  const StationSpec& s = doc->spec();
+  switch (item.kind) {
+    case ItemKind::kFrame:
+      for (const FrameSpec& f : s.frames)
+        if (f.name == item.name) return doc->MoveFrame(f.name, MovedLocalPose(f.X_AF, X_WO_before, X_WO_after));
+      break;
+    case ItemKind::kPart:
+      for (const PartSpec& p : s.parts)
+        if (p.name == item.name) return doc->SetPartPose(p.name, MovedLocalPose(p.X_WP, X_WO_before, X_WO_after));
+      break;
+    case ItemKind::kFixture:
+      for (const FixtureSpec& f : s.fixtures)
+        if (f.name == item.name) return doc->SetFixturePose(f.name, MovedLocalPose(f.X_MF, X_WO_before, X_WO_after));
+      break;
+    default:
+      return EditResult::Error(std::string("a ") + ItemKindName(item.kind) + " cannot be moved by the handle");
+  }
+  return EditResult::Error("no " + std::string(ItemKindName(item.kind)) + " '" + item.name + "' in the station");
+}
+
 Viewport::Viewport(StudioDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setMouseTracking(true);
   setFocusPolicy(Qt::StrongFocus);
@@ -69,6 +86,7 @@ void Viewport::Invalidate() {
 }
 
 void Viewport::RebuildScene() {
+  CancelHandleDrag();
   run_data_.reset();
   run_model_.reset();
   data_.reset();
@@ -140,8 +158,121 @@ void Viewport::SetCamera(const render::OrbitCamera& camera) {
 
 void Viewport::SetSelection(const ItemRef& item) {
   if (item == selection_) return;
+  CancelHandleDrag();
   selection_ = item;
+  hover_axis_ = -1;
   Invalidate();
+}
+
+void Viewport::SetGizmoMode(GizmoMode mode) {
+  if (mode == gizmo_mode_) return;
+  CancelHandleDrag();
+  gizmo_mode_ = mode;
+  update();
+}
+
+void Viewport::SetGizmoSpace(GizmoSpace space) {
+  if (space == gizmo_space_) return;
+  CancelHandleDrag();
+  gizmo_space_ = space;
+  update();
+}
+
+PixelView Viewport::pixel_view() const {
+  return PixelView{camera_, data_ ? data_->mj_model()->vis.global.fovy : 45.0, std::max(16, width()),
+                   std::max(16, height())};
+}
+
+namespace {
+Isometry3 BodyPose(const mjData* d, int b) {
+  Isometry3 X = Isometry3::Identity();
+  X.translation() = Vector3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+  X.linear() = Quaternion(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2], d->xquat[4 * b + 3])
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+}  // namespace
+
+std::optional<Isometry3> Viewport::SelectionPose() const {
+  if (!data_ || run_data_) return std::nullopt;
+  try {
+    if (selection_.kind == ItemKind::kFrame) return render::FramePoseNow(*data_, selection_.name);
+    if (selection_.kind == ItemKind::kPart || selection_.kind == ItemKind::kFixture) {
+      const int b = render::FindBody(*cell_, selection_.name);
+      if (b > 0) return BodyPose(data_->mj(), b);
+    }
+  } catch (const std::exception&) {   // a frame the scene does not know (yet): no handle
+  }
+  return std::nullopt;
+}
+
+std::optional<Gizmo> Viewport::gizmo() const {
+  const std::optional<Isometry3> X_WO = SelectionPose();
+  if (!X_WO) return std::nullopt;
+  Gizmo g;
+  g.mode = gizmo_mode_;
+  g.space = gizmo_space_;
+  g.X_WO = drag_ ? drag_->X_WO : *X_WO;
+  return g;
+}
+
+void Viewport::CancelHandleDrag() {
+  const bool was = drag_axis_ >= 0;
+  drag_axis_ = -1;
+  drag_.reset();
+  preview_data_.reset();
+  preview_model_.reset();
+  if (was) {
+    dragged_ = false;
+    press_button_ = Qt::NoButton;
+    Invalidate();
+  }
+}
+
+void Viewport::UpdatePreview() {
+  const bool body = selection_.kind == ItemKind::kPart || selection_.kind == ItemKind::kFixture;
+  const int b = body && data_ ? render::FindBody(*cell_, selection_.name) : -1;
+  if (!drag_ || b <= 0) {
+    preview_data_.reset();
+    preview_model_.reset();
+    return;
+  }
+  const mjModel* m = data_->mj_model();
+  const mjData* d = data_->mj();
+  if (!preview_model_) {
+    preview_model_.reset(mj_copyModel(nullptr, m));
+    preview_data_.reset(mj_makeData(preview_model_.get()));
+  }
+  mjModel* pm = preview_model_.get();
+  mjData* pd = preview_data_.get();
+  std::copy(d->qpos, d->qpos + m->nq, pd->qpos);
+  std::copy(d->mocap_pos, d->mocap_pos + 3 * m->nmocap, pd->mocap_pos);
+  std::copy(d->mocap_quat, d->mocap_quat + 4 * m->nmocap, pd->mocap_quat);
+  std::copy(m->body_pos, m->body_pos + 3 * m->nbody, pm->body_pos);
+  std::copy(m->body_quat, m->body_quat + 4 * m->nbody, pm->body_quat);
+  // the body moved by the drag's rigid motion, wherever its pose is kept
+  const Isometry3 X_WB = drag_->X_WO * drag_start_.X_WO.inverse() * BodyPose(d, b);
+  const Quaternion q(X_WB.rotation());
+  const mjtNum pos[3] = {X_WB.translation().x(), X_WB.translation().y(), X_WB.translation().z()};
+  const mjtNum quat[4] = {q.w(), q.x(), q.y(), q.z()};
+  const int jnt = m->body_jntadr[b];
+  if (m->body_jntnum[b] == 1 && m->jnt_type[jnt] == mjJNT_FREE) {
+    std::copy(pos, pos + 3, pd->qpos + m->jnt_qposadr[jnt]);
+    std::copy(quat, quat + 4, pd->qpos + m->jnt_qposadr[jnt] + 3);
+  } else if (m->body_mocapid[b] >= 0) {
+    std::copy(pos, pos + 3, pd->mocap_pos + 3 * m->body_mocapid[b]);
+    std::copy(quat, quat + 4, pd->mocap_quat + 4 * m->body_mocapid[b]);
+  } else {
+    const Isometry3 X_PB = BodyPose(d, m->body_parentid[b]).inverse() * X_WB;
+    const Quaternion qp(X_PB.rotation());
+    for (int i = 0; i < 3; ++i) pm->body_pos[3 * b + i] = X_PB.translation()[i];
+    pm->body_quat[4 * b] = qp.w();
+    pm->body_quat[4 * b + 1] = qp.x();
+    pm->body_quat[4 * b + 2] = qp.y();
+    pm->body_quat[4 * b + 3] = qp.z();
+  }
+  mj_forward(pm, pd);
 }
 
 const QImage& Viewport::RenderNow() {
@@ -173,13 +304,24 @@ const QImage& Viewport::RenderNow() {
   } catch (const std::exception& e) {
     emit log(QString("viewport: frames: ") + e.what(), true);
   }
-  for (render::FrameMarker& fm : o.frames)
-    if (selection_.kind == ItemKind::kFrame && fm.label == selection_.name) fm.length = 0.08;
+  UpdatePreview();
+  const Isometry3 X_drag = drag_ ? Isometry3(drag_->X_WO * drag_start_.X_WO.inverse()) : Isometry3::Identity();
+  for (render::FrameMarker& fm : o.frames) {
+    if (selection_.kind == ItemKind::kFrame && fm.label == selection_.name) {
+      fm.length = 0.08;
+      if (drag_) fm.X_WF = drag_->X_WO;
+    } else if (drag_ && selection_.kind != ItemKind::kFrame) {
+      Isometry3 X_OF;   // frames on the dragged object go with it
+      if (FrameObject(cell_->station(), fm.label, &X_OF) == selection_.name) fm.X_WF = X_drag * fm.X_WF;
+    }
+  }
   if (selection_.kind == ItemKind::kPart || selection_.kind == ItemKind::kFixture)
     o.highlight_body = render::FindBody(*cell_, selection_.name);
   try {
-    const render::Image img = run_data_ ? renderer_->Render(run_model_.get(), run_data_.get(), camera_, o)
-                                        : renderer_->Render(data_->mj_model(), data_->mutable_mj(), camera_, o);
+    const render::Image img =
+        run_data_       ? renderer_->Render(run_model_.get(), run_data_.get(), camera_, o)
+        : preview_data_ ? renderer_->Render(preview_model_.get(), preview_data_.get(), camera_, o)
+                        : renderer_->Render(data_->mj_model(), data_->mutable_mj(), camera_, o);
     image_ = QImage(img.rgba.data(), img.width, img.height, 4 * img.width, QImage::Format_RGBA8888).copy();
     ++render_count_;
   } catch (const std::exception& e) {  // the GUI never aborts (STYLE.md 4)
@@ -201,9 +343,15 @@ void Viewport::paintEvent(QPaintEvent*) {
     return;
   }
   p.drawImage(0, 0, img);
+  PaintGizmo(&p);
   static const char* kViewNames[] = {"Iso", "Front", "Top", "Side"};
   QString caption = QString("%1 view   |   left-drag orbit   right-drag pan   wheel zoom   click select")
                         .arg(kViewNames[static_cast<int>(view_)]);
+  if (gizmo())
+    caption += QString("   |   drag the %1 to %2 (W move, E rotate, L %3 axes)")
+                   .arg(gizmo_mode_ == GizmoMode::kMove ? "arrows" : "rings")
+                   .arg(gizmo_mode_ == GizmoMode::kMove ? "move" : "turn")
+                   .arg(gizmo_space_ == GizmoSpace::kWorld ? "world" : "local");
   if (run_data_) caption += QString("   |   run  t = %1 s").arg(run_pose_t_, 0, 'f', 2);
   QFont f = font();
   f.setPointSizeF(9);
@@ -214,6 +362,51 @@ void Viewport::paintEvent(QPaintEvent*) {
   p.drawText(box, Qt::AlignCenter, caption);
 }
 
+void Viewport::PaintGizmo(QPainter* p) const {
+  const std::optional<Gizmo> g = gizmo();
+  if (!g) return;
+  const PixelView v = pixel_view();
+  static const QColor kAxis[3] = {QColor(222, 38, 38), QColor(34, 168, 52), QColor(40, 96, 232)};
+  const int active = drag_axis_ >= 0 ? drag_axis_ : hover_axis_;
+  p->save();
+  p->setRenderHint(QPainter::Antialiasing);
+  QFont f = font();
+  f.setPointSizeF(9);
+  f.setBold(true);
+  p->setFont(f);
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::vector<Vector2> pts = g->Handle(v, axis);
+    if (pts.size() < 2) continue;
+    const QColor c = axis == active ? QColor(255, 196, 0) : kAxis[axis];
+    QPolygonF line;
+    for (const Vector2& q : pts) line << QPointF(q.x(), q.y());
+    // a dark outline first: the handle reads on light and dark parts alike
+    p->setPen(QPen(QColor(20, 20, 24, 150), axis == active ? 6.5 : 5.0, Qt::SolidLine, Qt::RoundCap));
+    p->drawPolyline(line);
+    p->setPen(QPen(c, axis == active ? 4.0 : 2.6, Qt::SolidLine, Qt::RoundCap));
+    p->drawPolyline(line);
+    if (g->mode == GizmoMode::kMove) {
+      const QPointF o = line.front(), tip = line.back();
+      const QPointF d = tip - o;
+      const double n = std::hypot(d.x(), d.y());
+      if (n > 1.0) {
+        const QPointF u = d / n, w(-u.y(), u.x());
+        p->setPen(QPen(QColor(20, 20, 24, 150), 1.0));
+        p->setBrush(c);
+        p->drawPolygon(QPolygonF() << tip + 12.0 * u << tip - 2.0 * u + 5.5 * w << tip - 2.0 * u - 5.5 * w);
+        p->setPen(c.darker(130));
+        p->drawText(tip + 18.0 * u - QPointF(4, -5), QString("XYZ"[axis]));
+      }
+    }
+  }
+  if (std::optional<Vector2> o = v.Project(g->X_WO.translation())) {
+    p->setPen(QPen(QColor(20, 20, 24), 1.2));
+    p->setBrush(QColor(250, 250, 250));
+    p->drawEllipse(QPointF(o->x(), o->y()), 4.0, 4.0);
+  }
+  p->restore();
+}
+
 void Viewport::resizeEvent(QResizeEvent*) { Invalidate(); }
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
@@ -221,6 +414,16 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
   press_button_ = e->button();
   dragged_ = false;
   setFocus();
+  if (e->button() != Qt::LeftButton) return;
+  const std::optional<Gizmo> g = gizmo();
+  if (!g) return;
+  const int axis = HitHandle(*g, pixel_view(), press_pos_.x() + 0.5, press_pos_.y() + 0.5);
+  if (axis < 0) return;
+  drag_axis_ = axis;
+  drag_from_ = Vector2(press_pos_.x() + 0.5, press_pos_.y() + 0.5);
+  drag_start_ = *g;
+  drag_.reset();
+  dragged_ = true;   // no pick on release; no shadows while dragging
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
@@ -228,6 +431,18 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
   const double h = std::max(1, height());
   const double dx = (pos.x() - last_pos_.x()) / h, dy = (pos.y() - last_pos_.y()) / h;
   last_pos_ = pos;
+  if (drag_axis_ >= 0) {
+    const bool move = gizmo_mode_ == GizmoMode::kMove;
+    const double step = (e->modifiers() & Qt::ControlModifier) ? (move ? 0.005 : 15.0 * M_PI / 180.0) : 0.0;
+    drag_ = DragHandle(drag_start_, drag_axis_, pixel_view(), drag_from_, Vector2(pos.x() + 0.5, pos.y() + 0.5), step);
+    if (drag_)
+      emit cursorInfo(move ? QString("move %1 %2 mm").arg(QChar("xyz"[drag_axis_])).arg(drag_->amount * 1000, 0, 'f', 1)
+                           : QString("turn about %1 %2 deg")
+                                 .arg(QChar("xyz"[drag_axis_]))
+                                 .arg(drag_->amount * 180.0 / M_PI, 0, 'f', 1));
+    Invalidate();
+    return;
+  }
   if (e->buttons() & (Qt::LeftButton | Qt::RightButton | Qt::MiddleButton)) {
     if ((pos - press_pos_).manhattanLength() > 3) dragged_ = true;
     if (!dragged_) return;
@@ -235,6 +450,13 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
     else camera_.Pan(dx, dy);
     Invalidate();
     return;
+  }
+  const std::optional<Gizmo> g = gizmo();
+  const int hover = g ? HitHandle(*g, pixel_view(), pos.x() + 0.5, pos.y() + 0.5) : -1;
+  if (hover != hover_axis_) {
+    hover_axis_ = hover;
+    setCursor(hover >= 0 ? Qt::SizeAllCursor : Qt::ArrowCursor);
+    update();   // the handle's highlight only: no new render
   }
   ReportCursor(pos.x(), pos.y());
 }
@@ -260,6 +482,25 @@ void Viewport::ReportCursor(int x, int y) {
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* e) {
+  if (drag_axis_ >= 0 && e->button() == Qt::LeftButton) {
+    const ItemRef item = selection_;
+    const std::optional<GizmoDrag> d = drag_;
+    const Isometry3 before = drag_start_.X_WO;
+    const int axis = drag_axis_;
+    CancelHandleDrag();
+    if (d && d->amount != 0.0) {
+      const EditResult r = MoveItemInWorld(doc_, item, before, d->X_WO);   // rebuilds the scene
+      const bool move = gizmo_mode_ == GizmoMode::kMove;
+      emit log(r.ok ? QString("%1 %2 %3 %4 %5")
+                          .arg(move ? "moved" : "turned", QString::fromStdString(item.name),
+                               QString(move ? "along " : "about ") + QChar("xyz"[axis]))
+                          .arg(move ? d->amount * 1000 : d->amount * 180.0 / M_PI, 0, 'f', 1)
+                          .arg(move ? "mm" : "deg")
+                    : QString::fromStdString(r.message),
+               !r.ok);
+    }
+    return;
+  }
   if (e->button() == Qt::LeftButton && press_button_ == Qt::LeftButton && !dragged_) {
     const QPoint pos = e->position().toPoint();
     emit picked(PickAt(pos.x(), pos.y()));
@@ -282,6 +523,14 @@ void Viewport::keyPressEvent(QKeyEvent* e) {
     case Qt::Key_2: SetView(render::NamedView::kTop); break;
     case Qt::Key_3: SetView(render::NamedView::kIso); break;
     case Qt::Key_4: SetView(render::NamedView::kSide); break;
+    case Qt::Key_Escape:
+      if (drag_axis_ >= 0) {
+        CancelHandleDrag();
+        emit cursorInfo("handle drag cancelled");
+        break;
+      }
+      QWidget::keyPressEvent(e);
+      break;
     default: QWidget::keyPressEvent(e);
   }
 }

@@ -10,6 +10,11 @@
 // as RGB = xyz arrows; the selected part or fixture is highlighted, a selected frame drawn
 // larger.
 //
+// The selected frame, part or fixture carries a move or rotate handle (app/gizmo.h): drag an
+// arrow to move it along that axis, a ring to turn it about that axis (Ctrl: in steps of
+// 5 mm or 15 degrees; Esc cancels). The scene follows the drag; the release is one undoable
+// edit of the station (the frame's X_AF, the part's X_WP, the fixture's X_MF).
+//
 // A run (the Run dock) animates it: ShowRunPose draws the cell in a pose the run's worker
 // copied (its qpos, mocap and body poses), in a model and data of the viewport's own; the
 // station's frames are not drawn then (they would stand where the parts were at the start).
@@ -22,13 +27,14 @@
 #include <QPoint>
 #include <QWidget>
 
+#include "app/gizmo.h"
 #include "app/station_tree_model.h"
+#include "app/studio_document.h"
 #include "backend/render/renderer.h"
 #include "backend/sim/sim_cell.h"
 
 namespace fc::studio {
 
-class StudioDocument;
 struct RunPose;
 
 // The world point under pixel (x, y) (top-left origin, pixel centres at +0.5) seen by
@@ -42,6 +48,11 @@ std::optional<Vector3> PointUnderPixel(const mjModel* m, const mjData* d,
 // The station item a MuJoCo body of the cell belongs to (part, fixture, sensor, robot);
 // kNone for the world and unknown bodies.
 ItemRef ItemOfBody(const SimCell& cell, const mjModel* m, int body);
+
+// The edit a handle drag makes: the item (frame, part, fixture) moved by the rigid motion that
+// takes its world pose X_WO_before to X_WO_after (MovedLocalPose on its stored pose).
+EditResult MoveItemInWorld(StudioDocument* doc, const ItemRef& item, const Isometry3& X_WO_before,
+                           const Isometry3& X_WO_after);
 
 class Viewport : public QWidget {
   Q_OBJECT
@@ -71,6 +82,17 @@ class Viewport : public QWidget {
   bool showing_run_pose() const { return run_data_ != nullptr; }
   double run_pose_time() const { return run_pose_t_; }
 
+  // The handle on the selection: its kind and axes, and where it is (nullopt: nothing that
+  // can be moved is selected, or a run is shown).
+  void SetGizmoMode(GizmoMode mode);
+  void SetGizmoSpace(GizmoSpace space);
+  GizmoMode gizmo_mode() const { return gizmo_mode_; }
+  GizmoSpace gizmo_space() const { return gizmo_space_; }
+  std::optional<Gizmo> gizmo() const;
+  // The camera as a pinhole view of this widget's size.
+  PixelView pixel_view() const;
+  bool dragging_handle() const { return drag_axis_ >= 0; }
+
   // What a click at widget pixel (x, y) picks (as mouseReleaseEvent does).
   ItemRef PickAt(int x, int y);
   // The world point under widget pixel (x, y), if any.
@@ -96,6 +118,12 @@ class Viewport : public QWidget {
  private:
   void RebuildScene();
   void Invalidate();
+  // The world pose of the selected item in the settled scene (frames, parts, fixtures).
+  std::optional<Isometry3> SelectionPose() const;
+  // The scene with the dragged part or fixture where the drag puts it (preview_*).
+  void UpdatePreview();
+  void PaintGizmo(QPainter* p) const;
+  void CancelHandleDrag();
 
   StudioDocument* doc_;
   std::shared_ptr<const SimCell> cell_;
@@ -121,6 +149,16 @@ class Viewport : public QWidget {
   QPoint press_pos_, last_pos_;
   Qt::MouseButton press_button_ = Qt::NoButton;
   bool dragged_ = false;
+  // the handle
+  GizmoMode gizmo_mode_ = GizmoMode::kMove;
+  GizmoSpace gizmo_space_ = GizmoSpace::kWorld;
+  int hover_axis_ = -1;
+  int drag_axis_ = -1;                      // >= 0: a handle is being dragged
+  Vector2 drag_from_ = Vector2::Zero();
+  Gizmo drag_start_;                        // the handle when the drag began
+  std::optional<GizmoDrag> drag_;           // where the drag has it now
+  std::unique_ptr<mjModel, MjModelDeleter> preview_model_;   // the scene with the dragged body moved
+  std::unique_ptr<mjData, MjDataDeleter> preview_data_;
 };
 
 }  // namespace fc::studio

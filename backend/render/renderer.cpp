@@ -107,11 +107,14 @@ void OrbitCamera::Orbit(double dx, double dy) {
 }
 
 void OrbitCamera::Pan(double dx, double dy) {
-  const Vector3 f = Forward(azimuth_deg, elevation_deg), u = Up(azimuth_deg, elevation_deg);
+  const Vector3 f = Forward(), u = Up();
   const Vector3 r = f.cross(u);
   const double h = 2.0 * distance * std::tan(22.5 * M_PI / 180.0);   // frustum height at lookat
   lookat += (-dx * r + dy * u) * h;
 }
+
+Vector3 OrbitCamera::Forward() const { return render::Forward(azimuth_deg, elevation_deg); }
+Vector3 OrbitCamera::Up() const { return render::Up(azimuth_deg, elevation_deg); }
 
 void OrbitCamera::Zoom(double dy) { distance = std::max(0.01, distance * std::exp(-dy)); }
 

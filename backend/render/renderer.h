@@ -45,6 +45,11 @@ struct OrbitCamera {
   void Orbit(double dx, double dy);   // drag: turn about lookat
   void Pan(double dx, double dy);     // shift-drag: move lookat in the view plane
   void Zoom(double dy);               // wheel: > 0 moves closer
+
+  // The view direction, the image's up direction and the eye point, world (mjv_updateCamera).
+  Vector3 Forward() const;
+  Vector3 Up() const;
+  Vector3 Eye() const { return lookat - distance * Forward(); }
 };
 
 enum class NamedView { kIso, kFront, kTop, kSide };

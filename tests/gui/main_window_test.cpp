@@ -11,10 +11,13 @@
 
 #include <unistd.h>
 
+#include <QFileInfo>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <QTest>
+#include <QSettings>
 #include <QTimer>
 #include <QTreeView>
 #include <gtest/gtest.h>
@@ -254,6 +257,165 @@ TEST_F(MainWindowTest, MouseAndKeysMoveTheCamera) {
   // the cursor read-out
   v->ReportCursor(mid.x(), mid.y());
   EXPECT_TRUE(w->cursor_text().contains(" mm")) << w->cursor_text().toStdString();
+}
+
+const PartSpec& Part(StudioDocument* d, const std::string& name) {
+  for (const PartSpec& p : d->spec().parts)
+    if (p.name == name) return p;
+  throw std::runtime_error("no part " + name);
+}
+
+// A left-button drag in the viewport from `from` to `to` (pixels), with a move half-way.
+void Drag(Viewport* v, const Vector2& from, const Vector2& to, Qt::KeyboardModifiers mods = Qt::NoModifier,
+          QImage* during = nullptr) {
+  const QPoint a(static_cast<int>(std::floor(from.x())), static_cast<int>(std::floor(from.y())));
+  const QPoint b(static_cast<int>(std::floor(to.x())), static_cast<int>(std::floor(to.y())));
+  QTest::mousePress(v, Qt::LeftButton, mods, a);
+  for (const QPoint p : {(a + b) / 2, b}) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(p), v->mapToGlobal(QPointF(p)), Qt::NoButton, Qt::LeftButton, mods);
+    QApplication::sendEvent(v, &move);
+  }
+  if (during) *during = v->RenderNow().copy();
+  QTest::mouseRelease(v, Qt::LeftButton, mods, b);
+}
+
+TEST_F(MainWindowTest, DraggingTheHandleMovesAndTurnsTheSelectionAsOneUndoableEdit) {
+  Viewport* v = w->viewport();
+  w->SetView(render::NamedView::kTop);
+  w->SelectItem({ItemKind::kPart, "gray_box"});
+  const QImage before = v->RenderNow().copy();
+  std::optional<Gizmo> g = v->gizmo();
+  ASSERT_TRUE(g.has_value());
+  PixelView pv = v->pixel_view();
+  const Isometry3 X_WP0 = Part(w->document(), "gray_box").X_WP;
+  const double L = g->Length(pv), mpp = pv.MetresPerPixel(g->X_WO.translation());
+  Vector3 o = g->X_WO.translation();
+  const Vector3 x = Vector3::UnitX(), y = Vector3::UnitY(), z = Vector3::UnitZ();
+  // press on the x arrow at 60 % of its length, let go 80 mm back along it (out of its tray
+  // onto the free table)
+  QImage during;
+  Drag(v, *pv.Project(o + 0.6 * L * x), *pv.Project(o + (0.6 * L - 0.08) * x), Qt::NoModifier, &during);
+  EXPECT_NE(during, before);   // the box followed the drag
+  const Isometry3 X_WP1 = Part(w->document(), "gray_box").X_WP;
+  const Vector3 dp = X_WP1.translation() - X_WP0.translation();
+  EXPECT_NEAR(dp.x(), -0.08, 1.5 * mpp);   // the drag's end pixel is the target's, rounded
+  EXPECT_NEAR(dp.y(), 0.0, 1e-9);
+  EXPECT_NEAR(dp.z(), 0.0, 1e-9);
+  EXPECT_TRUE(X_WP1.linear().isApprox(X_WP0.linear(), 1e-9));
+  EXPECT_EQ(w->selected(), (ItemRef{ItemKind::kPart, "gray_box"}));   // a handle drag is no pick
+  EXPECT_FALSE(v->dragging_handle());
+  // the settled scene has the box there now: the handle moved with it
+  v->RenderNow();
+  ASSERT_TRUE(v->gizmo().has_value());
+  EXPECT_NEAR(v->gizmo()->X_WO.translation().x() - o.x(), dp.x(), 1e-3);
+  w->document()->undo_stack()->undo();
+  EXPECT_TRUE(Part(w->document(), "gray_box").X_WP.isApprox(X_WP0, 1e-12));
+  w->document()->undo_stack()->redo();
+  EXPECT_TRUE(Part(w->document(), "gray_box").X_WP.isApprox(X_WP1, 1e-12));
+  w->document()->undo_stack()->undo();
+
+  // rotate about z by the ring, Ctrl: in 15 degree steps
+  w->SetHandle(GizmoMode::kRotate, GizmoSpace::kWorld);
+  EXPECT_TRUE(w->action("view_handle_rotate")->isChecked());
+  v->RenderNow();
+  g = v->gizmo();
+  ASSERT_TRUE(g.has_value());
+  pv = v->pixel_view();
+  o = g->X_WO.translation();
+  const double r = g->Length(pv);
+  const double a0 = 20.0 * M_PI / 180.0, a1 = 67.0 * M_PI / 180.0;
+  Drag(v, *pv.Project(o + r * (std::cos(a0) * x + std::sin(a0) * y)),
+       *pv.Project(o + r * (std::cos(a1) * x + std::sin(a1) * y)), Qt::ControlModifier);
+  const Isometry3 X_WP2 = Part(w->document(), "gray_box").X_WP;
+  const Matrix3 dR = X_WP2.linear() * X_WP0.linear().transpose();
+  EXPECT_NEAR(std::atan2(dR(1, 0), dR(0, 0)), 45.0 * M_PI / 180.0, 1e-9);   // 47 rounded to 45
+  EXPECT_NEAR(dR(2, 2), 1.0, 1e-9);
+  w->document()->undo_stack()->undo();
+  EXPECT_TRUE(Part(w->document(), "gray_box").X_WP.isApprox(X_WP0, 1e-12));
+
+  // a frame on the box, lifted 20 mm along world z seen from the front: its X_AF takes it
+  w->SetHandle(GizmoMode::kMove, GizmoSpace::kWorld);
+  w->SetView(render::NamedView::kFront);
+  w->SelectItem({ItemKind::kFrame, "box_above"});
+  v->RenderNow();
+  g = v->gizmo();
+  ASSERT_TRUE(g.has_value());
+  pv = v->pixel_view();
+  const Isometry3 X_WF0 = g->X_WO;
+  const Isometry3 X_AF0 = Frame(w->document(), "box_above").X_AF;
+  const double Lf = g->Length(pv);
+  Drag(v, *pv.Project(X_WF0.translation() + 0.7 * Lf * z), *pv.Project(X_WF0.translation() + (0.7 * Lf + 0.02) * z));
+  const Isometry3 X_AF1 = Frame(w->document(), "box_above").X_AF;
+  // back in world axes (R_WA = R_WF R_AF^T): straight up
+  const Vector3 lift_W = X_WF0.linear() * X_AF0.linear().transpose() * (X_AF1.translation() - X_AF0.translation());
+  EXPECT_NEAR(lift_W.z(), 0.02, 1.5 * pv.MetresPerPixel(X_WF0.translation()));
+  EXPECT_NEAR(lift_W.head<2>().norm(), 0.0, 1e-6);
+  EXPECT_TRUE(X_AF1.linear().isApprox(X_AF0.linear(), 1e-9));
+  v->RenderNow();
+  EXPECT_NEAR(v->gizmo()->X_WO.translation().z() - X_WF0.translation().z(), lift_W.z(), 1e-4);
+
+  // Esc cancels a drag: nothing changes
+  const int undo_count = w->document()->undo_stack()->count();
+  g = v->gizmo();
+  const Vector2 p0 = *pv.Project(g->X_WO.translation() + 0.7 * Lf * z);
+  QTest::mousePress(v, Qt::LeftButton, {}, QPoint(static_cast<int>(p0.x()), static_cast<int>(p0.y())));
+  QMouseEvent move(QEvent::MouseMove, QPointF(p0.x(), p0.y() - 30), v->mapToGlobal(QPointF(p0.x(), p0.y() - 30)),
+                   Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(v, &move);
+  EXPECT_TRUE(v->dragging_handle());
+  QTest::keyClick(v, Qt::Key_Escape);
+  EXPECT_FALSE(v->dragging_handle());
+  QTest::mouseRelease(v, Qt::LeftButton, {}, QPoint(static_cast<int>(p0.x()), static_cast<int>(p0.y() - 30)));
+  EXPECT_EQ(w->document()->undo_stack()->count(), undo_count);
+
+  // the screenshot of the handles (a test artifact)
+  const fs::path dir = FC_GUI_ARTIFACT_DIR;
+  fs::create_directories(dir);
+  w->SetView(render::NamedView::kIso);
+  w->SelectItem({ItemKind::kPart, "gray_box"});
+  ASSERT_TRUE(w->grab().save(QString::fromStdString((dir / "main_window_move_handle.png").string())));
+  w->SetHandle(GizmoMode::kRotate, GizmoSpace::kLocal);
+  ASSERT_TRUE(w->grab().save(QString::fromStdString((dir / "main_window_rotate_handle.png").string())));
+}
+
+TEST(MainWindowSettingsTest, RecentProjectsTheViewAndTheHandleAreRemembered) {
+  testing::App();
+  const fs::path cfg = fs::temp_directory_path() / ("fc_studio_settings_" + std::to_string(getpid()));
+  fs::remove_all(cfg);
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, QString::fromStdString(cfg.string()));
+  const QString org = QCoreApplication::organizationName(), app = QCoreApplication::applicationName();
+  QCoreApplication::setOrganizationName("forcecell-test");
+  QCoreApplication::setApplicationName("studio-settings");
+  const QString shieldcan = QString(FC_SOURCE_DIR) + "/projects/shieldcan";
+  {
+    MainWindow m(/*use_settings=*/true, /*interactive=*/false);
+    ASSERT_TRUE(m.OpenProject(kBox).ok);
+    ASSERT_TRUE(m.OpenProject(shieldcan).ok);
+    ASSERT_TRUE(m.OpenProject(kBox).ok);   // again: moves to the top, not listed twice
+    m.SetView(render::NamedView::kTop);
+    m.SetHandle(GizmoMode::kRotate, GizmoSpace::kLocal);
+    ASSERT_EQ(m.recent_projects().size(), 2);
+    EXPECT_EQ(m.recent_projects()[0], QFileInfo(kBox).absoluteFilePath());
+    m.close();
+  }
+  {
+    MainWindow m(/*use_settings=*/true, /*interactive=*/false);
+    EXPECT_EQ(m.recent_projects(), QStringList({QFileInfo(kBox).absoluteFilePath(), QFileInfo(shieldcan).absoluteFilePath()}));
+    QMenu* recent = m.findChild<QMenu*>("file_recent");
+    ASSERT_NE(recent, nullptr);
+    ASSERT_EQ(recent->actions().size(), 2);
+    EXPECT_TRUE(recent->actions()[1]->text().contains("shieldcan"));
+    EXPECT_EQ(m.viewport()->gizmo_mode(), GizmoMode::kRotate);
+    EXPECT_EQ(m.viewport()->gizmo_space(), GizmoSpace::kLocal);
+    EXPECT_TRUE(m.action("view_handle_local")->isChecked());
+    recent->actions()[1]->trigger();   // File > Open Recent > shieldcan, in the remembered view
+    EXPECT_TRUE(QString::fromStdString(m.document()->project_folder()).endsWith("shieldcan"))
+        << m.document()->project_folder();
+    EXPECT_LT(m.viewport()->camera().elevation_deg, -80.0);
+  }
+  QCoreApplication::setOrganizationName(org);
+  QCoreApplication::setApplicationName(app);
+  fs::remove_all(cfg);
 }
 
 // Distinct colours in a region of an image.
