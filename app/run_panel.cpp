@@ -23,6 +23,7 @@
 #include <QVBoxLayout>
 #include <QValueAxis>
 
+#include "app/skill_composer_widget.h"
 #include "app/viewport.h"
 #include "backend/library/default_library.h"
 #include "backend/service/project_source.h"
@@ -159,11 +160,22 @@ RunPanel::RunPanel(StudioDocument* doc, Viewport* viewport, bool interactive, QW
   chart_view_->setRenderHint(QPainter::Antialiasing);
   chart_view_->setMinimumSize(360, 220);
 
-  auto* split = new QSplitter(Qt::Horizontal, this);
-  split->addWidget(states_);
-  split->addWidget(chart_view_);
-  split->setStretchFactor(0, 1);
-  split->setStretchFactor(1, 1);
+  machine_ = new StateMachineView(this);
+  machine_->setObjectName("run_state_machine");
+  machine_->setMinimumHeight(150);
+
+  auto* row = new QSplitter(Qt::Horizontal, this);
+  row->addWidget(states_);
+  row->addWidget(chart_view_);
+  row->setStretchFactor(0, 1);
+  row->setStretchFactor(1, 1);
+  row->setChildrenCollapsible(false);
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->setObjectName("run_split");
+  split->addWidget(row);
+  split->addWidget(machine_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
   split->setChildrenCollapsible(false);
 
   auto* lay = new QVBoxLayout(this);
@@ -173,6 +185,11 @@ RunPanel::RunPanel(StudioDocument* doc, Viewport* viewport, bool interactive, QW
   lay->addWidget(split, 1);
   lay->addWidget(outcome_);
 
+  // a finished run: the machine of the state clicked
+  connect(states_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    if (item == nullptr || controller_->busy() || !controller_->has_result()) return;
+    ShowMachine(states_->indexOfTopLevelItem(item), controller_->result().steps);
+  });
   connect(controller_, &RunController::updated, this, &RunPanel::OnUpdate);
   connect(controller_, &RunController::phaseChanged, this, &RunPanel::UpdateActions);
   connect(controller_, &RunController::finished, this, &RunPanel::OnFinished);
@@ -296,6 +313,9 @@ void RunPanel::ClearPlots() {
   for (QLineSeries* s : {fx_, fy_, fz_, fn_, threshold_, band_hi_, band_lo_}) s->clear();
   states_->clear();
   shown_rows_ = 0;
+  machine_->SetMachine(nullptr, "The active skill's state machine is drawn here during a run.");
+  shown_machine_ = nullptr;
+  shown_native_ = -2;
   f_min_ = -1.0;
   f_max_ = 1.0;
   last_t_ = 0.0;
@@ -350,6 +370,7 @@ void RunPanel::ShowActiveState(int active, double t, const std::vector<StepRecor
   band_hi_->clear();
   band_lo_->clear();
   threshold_->clear();
+  ShowMachine(active, steps);
   if (active < 0 || active >= static_cast<int>(steps.size())) return;
   if (QTreeWidgetItem* item = states_->topLevelItem(active)) states_->scrollToItem(item);
   const StepRecord& s = steps[active];
@@ -365,6 +386,52 @@ void RunPanel::ShowActiveState(int active, double t, const std::vector<StepRecor
     title += QString("  |  threshold %1 N").arg(s.threshold, 0, 'f', 2);
   }
   chart_->setTitle(title);
+}
+
+namespace {
+// The state machine a skill step ran in: the program's skill (in parallel branches too) of
+// that name having that state.
+const StateMachine* MachineOfStep(const std::vector<Instruction>& program, const StepRecord& s) {
+  for (const Instruction& in : program) {
+    if (in.kind == Instruction::Kind::kSkill && in.skill && in.skill->name == s.skill && in.skill->FindState(s.name) >= 0)
+      return in.skill.get();
+    for (const std::vector<Instruction>& branch : in.branches)
+      if (const StateMachine* sm = MachineOfStep(branch, s)) return sm;
+  }
+  return nullptr;
+}
+}  // namespace
+
+void RunPanel::ShowMachine(int active, const std::vector<StepRecord>& steps) {
+  if (active < 0 || active >= static_cast<int>(steps.size())) {
+    if (shown_native_ != -1) machine_->SetMachine(nullptr, "not run");
+    shown_machine_ = nullptr;
+    shown_native_ = -1;
+    return;
+  }
+  const StepRecord& s = steps[active];
+  const StateMachine* sm = s.kind == "skill" ? MachineOfStep(controller_->project().program, s) : nullptr;
+  if (sm == nullptr) {
+    if (shown_native_ != active)
+      machine_->SetMachine(nullptr, QString("%1: a position-controlled step on %2 (no state machine)")
+                                        .arg(Q(s.name), Q(s.arm)));
+    shown_machine_ = nullptr;
+    shown_native_ = active;
+    return;
+  }
+  shown_native_ = -2;
+  if (sm != shown_machine_) {
+    machine_->SetMachine(sm);
+    shown_machine_ = sm;
+  }
+  // the states this invocation of the skill went through on its arm before this one
+  std::set<std::string> visited;
+  for (int j = active - 1; j >= 0; --j) {
+    if (steps[j].arm != s.arm) continue;
+    if (steps[j].kind != "skill" || steps[j].skill != s.skill) break;
+    visited.insert(steps[j].name);
+  }
+  machine_->Highlight(s.name, visited);
 }
 
 void RunPanel::OnUpdate() {

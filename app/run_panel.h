@@ -4,7 +4,9 @@
 // seed, a progress bar (simulated time / the end of the project's last run here), the states as they begin
 // (the active one highlighted), live plots of the logged F/T sensor's force (Fx, Fy, Fz, |F|
 // in N against t in s, the active state's interval shaded and its threshold dashed) and the
-// viewport animated with the run's pose, all refreshed at RunController::kPublishPeriod.
+// viewport animated with the run's pose, the active skill's state machine drawn with the
+// active state highlighted and the ones it went through tinted (a finished run: the state of
+// the row clicked), all refreshed at RunController::kPublishPeriod.
 // "Open report" writes the finished run's report into PROJECT/reports/seed-N/ and opens
 // report.html. The slots only call the controller, the viewport and the chart.
 
@@ -30,6 +32,7 @@ class QValueAxis;
 
 namespace fc::studio {
 
+class StateMachineView;
 class Viewport;
 
 class RunPanel : public QWidget {
@@ -55,6 +58,7 @@ class RunPanel : public QWidget {
   RunController* controller() { return controller_; }
   QChart* chart() { return chart_; }
   QTreeWidget* states() { return states_; }
+  StateMachineView* machine_view() { return machine_; }
   QProgressBar* progress() { return progress_; }
   // Series by name: "Fx", "Fy", "Fz", "|F|", "state", "threshold".
   QLineSeries* series(const QString& name) const;
@@ -79,6 +83,8 @@ class RunPanel : public QWidget {
   void ShowStates(double t, const std::vector<StepRecord>& steps, const std::string& sensor);
   void ShowActiveState(int active, double t, const std::vector<StepRecord>& steps, const std::string& sensor);
   void Rescale(double t_end);
+  // The machine view for step `active` (a skill state: its machine, that state highlighted).
+  void ShowMachine(int active, const std::vector<StepRecord>& steps);
   // The project folder Run runs: the document's, or a saved graph-only station's folder.
   std::string RunFolder() const;
 
@@ -91,6 +97,9 @@ class RunPanel : public QWidget {
   QProgressBar* progress_;
   QLabel* outcome_;
   QTreeWidget* states_;
+  StateMachineView* machine_;
+  const StateMachine* shown_machine_ = nullptr;
+  int shown_native_ = -2;   // the native step whose note the machine view shows
   QChart* chart_;
   QChartView* chart_view_;
   QLineSeries *fx_, *fy_, *fz_, *fn_;

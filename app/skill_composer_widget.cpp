@@ -575,6 +575,10 @@ void StateMachineView::SetMachine(const StateMachine* sm, const QString& note) {
   s->clear();
   state_items_ = arrow_items_ = 0;
   arrow_labels_.clear();
+  boxes_.clear();
+  ids_.clear();
+  active_.clear();
+  machine_name_ = sm ? sm->name : "";
   QFont title = font();
   title.setBold(true);
   title.setPointSizeF(font().pointSizeF() + 1);
@@ -601,7 +605,8 @@ void StateMachineView::SetMachine(const StateMachine* sm, const QString& note) {
     const double x = i * (W + gap);
     QPainterPath path;
     path.addRoundedRect(QRectF(x, y0, W, H), 12, 12);
-    s->addPath(path, box_pen, QBrush(QColor("#e7f0fb")));
+    boxes_.push_back(s->addPath(path, box_pen, QBrush(QColor("#e7f0fb"))));
+    ids_.push_back(st.name);
     ++state_items_;
     Text(s, Q(st.name), {x + W / 2, y0 + 16}, title);
     s->addLine(QLineF(x + 10, y0 + 30, x + W - 10, y0 + 30), QPen(QColor("#a9c1de"), 1));
@@ -617,16 +622,42 @@ void StateMachineView::SetMachine(const StateMachine* sm, const QString& note) {
     }
     lines << QString("in %1, tool %2").arg(Q(st.motionframe), Q(st.tool));
     for (int k = 0; k < lines.size(); ++k) Text(s, lines[k], {x + W / 2, y0 + 44 + 15 * k}, k == 0 ? body : small);
-    // transitions: to the next box, or to done
+    // transitions: straight to the next box (or to done from the last one); others (a
+    // recovery loop back, a skip ahead, done from the middle) as arcs over the row
+    int arcs = 0;
     for (const Transition& t : st.transitions) {
-      const int target = sm->FindState(t.target);
-      const double xa = x + W, ya = y0 + H / 2;
-      const double xb = t.target == "done" ? n * (W + gap) - 2 : target >= 0 ? target * (W + gap) - 2 : xa + gap - 2;
-      Arrow(s, {xa + 2, ya}, {xb, ya}, arrow_pen);
+      const int target = t.target == "done" ? n : sm->FindState(t.target);
       const QString label = Q(t.when.Describe());
       arrow_labels_ << label;
       ++arrow_items_;
-      Text(s, label, {(xa + xb) / 2, ya - 14}, small, QColor("#1d5a2e"));
+      const double xa = x + W, ya = y0 + H / 2;
+      if (t.target == "fail") {   // an explicit failure: down to the fail box, like the supervision
+        const QPointF fail(((n - 1) * (W + gap) + W) / 2, y0 + H + 90);
+        const QPointF a(x + 0.75 * W, y0 + H + 2), b = fail - QPointF((fail.x() - a.x()) * 0.15, 16);
+        Arrow(s, a, b, QPen(QColor("#b84a4a"), 1.3));
+        Text(s, label, a + (b - a) * 0.45 + QPointF(0, -6), small, QColor("#9a3b3b"));
+        continue;
+      }
+      if (target == i + 1 || target < 0) {
+        const double xb = target == n ? n * (W + gap) - 2 : target >= 0 ? target * (W + gap) - 2 : xa + gap - 2;
+        Arrow(s, {xa + 2, ya}, {xb, ya}, arrow_pen);
+        Text(s, label, {(xa + xb) / 2, ya - 14}, small, QColor("#1d5a2e"));
+        continue;
+      }
+      const bool back = target <= i;
+      const double tx = target == n ? n * (W + gap) + 26 : target * (W + gap) + (back ? 0.72 * W : 0.28 * W);
+      const QPointF a(x + (back ? 0.28 * W : 0.72 * W), y0 - 2), b(tx, target == n ? y0 + H / 2 - 26 : y0 - 2);
+      const double apex = y0 - 34 - 22 * std::abs(target - i) - 16 * arcs++;
+      QPainterPath arc(a);
+      arc.cubicTo(QPointF(a.x(), apex), QPointF(b.x(), apex), b);
+      QPen pen = arrow_pen;
+      if (back) pen.setColor(QColor("#8a5a00"));
+      s->addPath(arc, pen);
+      QPolygonF head;   // pointing down into the target
+      head << b << b + QPointF(-5, -10) << b + QPointF(5, -10);
+      s->addPolygon(head, pen, QBrush(pen.color()));
+      Text(s, (back ? QString::fromUtf8("\u21ba ") : QString()) + label, {(a.x() + b.x()) / 2, 0.75 * apex + 0.25 * a.y() - 8},
+           small, back ? QColor("#7a4a00") : QColor("#1d5a2e"));
     }
     // the always-on supervision: timeout and force limit end the skill failed
     const QPointF fail(((n - 1) * (W + gap) + W) / 2, y0 + H + 90);
@@ -647,6 +678,25 @@ void StateMachineView::SetMachine(const StateMachine* sm, const QString& note) {
   Text(s, QString("fail: timeout or |F| \u2265 %1 N").arg(Num(sm->force_limit)), fail, body, QColor("#8a2c2c"));
   s->setSceneRect(s->itemsBoundingRect().adjusted(-16, -16, 16, 16));
   Fit();
+}
+
+const QGraphicsPathItem* StateMachineView::box(const std::string& id) const {
+  const auto it = std::find(ids_.begin(), ids_.end(), id);
+  return it == ids_.end() ? nullptr : boxes_[it - ids_.begin()];
+}
+
+void StateMachineView::Highlight(const std::string& active, const std::set<std::string>& visited) {
+  active_ = std::find(ids_.begin(), ids_.end(), active) != ids_.end() ? active : "";
+  for (size_t i = 0; i < boxes_.size(); ++i) {
+    const bool on = ids_[i] == active_, been = visited.count(ids_[i]) > 0;
+    boxes_[i]->setBrush(on ? QColor(255, 214, 102) : been ? QColor("#dcefdc") : QColor("#e7f0fb"));
+    boxes_[i]->setPen(on ? QPen(QColor("#c77800"), 3.2) : QPen(been ? QColor("#4f8f4f") : QColor("#3a6ea5"), 1.6));
+    boxes_[i]->setZValue(on ? -1 : -2);
+  }
+  if (!active_.empty() && isVisible()) {
+    const auto it = std::find(ids_.begin(), ids_.end(), active_);
+    ensureVisible(boxes_[it - ids_.begin()], 40, 20);
+  }
 }
 
 void StateMachineView::Fit() {

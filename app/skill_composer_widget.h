@@ -8,7 +8,9 @@
 // between display units and SI.
 
 #include <memory>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <QAbstractTableModel>
 #include <QGraphicsView>
@@ -18,6 +20,7 @@
 #include "app/skill_composer.h"
 
 class QAction;
+class QGraphicsPathItem;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -128,7 +131,9 @@ class ChoiceDelegate : public QStyledItemDelegate {
 };
 
 // The generated state machine: a start dot, the states as rounded boxes left to right (id,
-// search, forces, timeout), arrows labelled with their conditions, "done" at the end.
+// search, forces, timeout), arrows labelled with their conditions, "done" at the end;
+// transitions other than to the next state (recovery loops back, skips ahead) as arcs over
+// the row. The Run dock highlights the active state and tints the states already visited.
 class StateMachineView : public QGraphicsView {
   Q_OBJECT
 
@@ -140,6 +145,13 @@ class StateMachineView : public QGraphicsView {
   int arrow_items() const { return arrow_items_; }
   // The labels of the arrows, in order ("F_z >= 3.00 N").
   const QStringList& arrow_labels() const { return arrow_labels_; }
+  // The run's state: `active` drawn highlighted, `visited` tinted; an id not in the machine
+  // highlights nothing.
+  void Highlight(const std::string& active, const std::set<std::string>& visited = {});
+  const std::string& active_state() const { return active_; }
+  const std::string& machine_name() const { return machine_name_; }
+  // The drawn box of state `id` (its fill shows the highlight); nullptr when there is none.
+  const QGraphicsPathItem* box(const std::string& id) const;
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
@@ -148,6 +160,9 @@ class StateMachineView : public QGraphicsView {
   void Fit();
   int state_items_ = 0, arrow_items_ = 0;
   QStringList arrow_labels_;
+  std::vector<QGraphicsPathItem*> boxes_;   // the states' boxes, in the order of ids_
+  std::vector<std::string> ids_;
+  std::string active_, machine_name_;
 };
 
 class SkillComposerWidget : public QWidget {

@@ -4,6 +4,7 @@
 // written, and a screenshot of the window after a run (test artifact, checked not blank).
 
 #include "app/run_panel.h"
+#include "app/skill_composer_widget.h"
 
 #include <chrono>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include <QAreaSeries>
 #include <QChart>
 #include <QDockWidget>
+#include <QGraphicsPathItem>
 #include <QLineSeries>
 #include <QProgressBar>
 #include <QTest>
@@ -277,6 +279,18 @@ TEST_F(RunPanelTest, RunFromTheDockPlotsAnimatesAndReports) {
   EXPECT_EQ(p->states()->topLevelItem(0)->text(0).toStdString(), r.steps[0].name);
   EXPECT_TRUE(p->states()->topLevelItem(static_cast<int>(r.steps.size()) - 1)->font(0).bold());
   EXPECT_FALSE(p->states()->topLevelItem(0)->font(0).bold());
+  // clicking a row of the finished run shows that step in the machine view: a native step
+  // has none, a skill state its machine with the state highlighted
+  int first_skill = -1;
+  for (size_t i = 0; i < r.steps.size() && first_skill < 0; ++i)
+    if (r.steps[i].kind == "skill") first_skill = static_cast<int>(i);
+  ASSERT_GE(first_skill, 1);
+  p->states()->setCurrentItem(p->states()->topLevelItem(0));
+  EXPECT_EQ(p->machine_view()->state_items(), 0);
+  p->states()->setCurrentItem(p->states()->topLevelItem(first_skill));
+  EXPECT_EQ(p->machine_view()->machine_name(), r.steps[first_skill].skill);
+  EXPECT_EQ(p->machine_view()->active_state(), r.steps[first_skill].name);
+  EXPECT_GT(p->machine_view()->state_items(), 0);
   EXPECT_EQ(p->progress()->value(), 1000);
   EXPECT_TRUE(p->outcome_text().contains("succeeded")) << p->outcome_text().toStdString();
   EXPECT_TRUE(p->outcome_text().contains(QString::number(r.cycle_time_s, 'f', 3)));
@@ -365,6 +379,25 @@ TEST_F(RunPanelTest, PausedRunShowsTheActiveState) {
   EXPECT_TRUE(w->viewport()->showing_run_pose());
   EXPECT_EQ(w->viewport()->run_pose_time(), p->controller()->sim_time());
   EXPECT_TRUE(p->outcome_text().contains(QString::fromStdString(steps[skill].name))) << p->outcome_text().toStdString();
+  // the state machine view: the skill's machine, the active state highlighted, the one
+  // before it in the same skill tinted as visited
+  StateMachineView* mv = p->machine_view();
+  ASSERT_NE(mv, nullptr);
+  EXPECT_EQ(mv->machine_name(), steps[skill].skill);
+  EXPECT_EQ(mv->active_state(), steps[skill].name);
+  const StateMachine* sm = nullptr;
+  for (const Instruction& in : project.program)
+    if (in.kind == Instruction::Kind::kSkill && in.skill->name == steps[skill].skill) sm = in.skill.get();
+  ASSERT_NE(sm, nullptr);
+  EXPECT_EQ(mv->state_items(), static_cast<int>(sm->states.size()));
+  ASSERT_NE(mv->box(steps[skill].name), nullptr);
+  EXPECT_EQ(mv->box(steps[skill].name)->brush().color(), QColor(255, 214, 102));
+  ASSERT_EQ(steps[skill - 1].skill, steps[skill].skill);   // the same skill's previous state
+  EXPECT_EQ(mv->box(steps[skill - 1].name)->brush().color(), QColor("#dcefdc"));
+  for (const SkillState& st : sm->states) {
+    if (st.name == steps[skill].name || st.name == steps[skill - 1].name) continue;
+    EXPECT_EQ(mv->box(st.name)->brush().color(), QColor("#e7f0fb")) << st.name;
+  }
   QApplication::processEvents();
   const QImage img = w->grab().toImage();
   const fs::path art = FC_GUI_ARTIFACT_DIR;

@@ -12,6 +12,9 @@
 #include <unistd.h>
 
 #include <QComboBox>
+#include <QGraphicsPathItem>
+#include <QGraphicsScene>
+#include <QPainter>
 #include <QListWidget>
 #include <QStyleOptionViewItem>
 #include <QTableView>
@@ -183,6 +186,41 @@ TEST_F(SkillComposerWidgetTest, ComposeBoxInFixtureInTheTables) {
   EXPECT_EQ(comp->spec().actions[2].id, "x-search");
   w->SelectAction(0);
   EXPECT_FALSE(w->MoveUp().ok);
+}
+
+// The estop's nut screwing (thesis Fig. 3.14): recovery loops back to put-on and the counter's
+// fail exit. Every transition is drawn and labelled; the picture is a test artifact.
+TEST(StateMachineViewTest, RecoveryLoopsAndFailExitsAreDrawn) {
+  testing::App();
+  const StateMachine sm = LoadSkillFile(std::string(FC_SOURCE_DIR) + "/projects/estop/skills/screw_nut.xml");
+  StateMachineView v;
+  v.resize(1500, 420);
+  v.show();
+  v.SetMachine(&sm);
+  size_t transitions = 0;
+  for (const SkillState& st : sm.states) transitions += st.transitions.size();
+  EXPECT_EQ(v.state_items(), static_cast<int>(sm.states.size()));
+  EXPECT_EQ(v.arrow_items(), static_cast<int>(transitions));
+  ASSERT_GE(sm.FindState("shift-x+"), 0);
+  v.Highlight("shift-x+", {"put-on", "back-off"});
+  EXPECT_EQ(v.active_state(), "shift-x+");
+  EXPECT_EQ(v.box("shift-x+")->brush().color(), QColor(255, 214, 102));
+  EXPECT_EQ(v.box("put-on")->brush().color(), QColor("#dcefdc"));
+  v.Highlight("no-such-state");
+  EXPECT_EQ(v.active_state(), "");
+  v.Highlight("shift-x+", {"put-on", "back-off"});
+  const fs::path dir = FC_GUI_ARTIFACT_DIR;
+  fs::create_directories(dir);
+  QImage img(v.scene()->sceneRect().size().toSize(), QImage::Format_ARGB32);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  p.setRenderHint(QPainter::Antialiasing);
+  v.scene()->render(&p);
+  p.end();
+  ASSERT_TRUE(img.save(QString::fromStdString((dir / "state_machine_screw_nut.png").string())));
+  // the first states at full size (the recovery loop)
+  ASSERT_TRUE(img.copy(0, 0, std::min(img.width(), 1800), img.height())
+                  .save(QString::fromStdString((dir / "state_machine_screw_nut_recovery.png").string())));
 }
 
 TEST_F(SkillComposerWidgetTest, LiveValidationAndUndo) {
