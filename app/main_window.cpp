@@ -10,8 +10,11 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFormLayout>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
@@ -37,6 +40,7 @@
 #include "app/run_panel.h"
 #include "app/sequence_panel.h"
 #include "app/skill_composer_widget.h"
+#include "app/snapping.h"
 #include "app/viewport.h"
 
 namespace fc::studio {
@@ -450,6 +454,49 @@ void MainWindow::BuildActions() {
   assembly->addAction(assembly_->edit_action());
   assembly->addAction(assembly_->remove_action());
   assembly->addSeparator();
+  QAction* a_place = assembly->addAction("Define Relation by &Placement...", this, [this] {
+    // the selected frame on a part; the base and the operation from a small form
+    Isometry3 X_PF;
+    const std::string part = selected_.kind == ItemKind::kFrame && doc_.model()
+                                 ? FrameObject(*doc_.model(), selected_.name, &X_PF) : std::string();
+    if (part.empty() || doc_.model()->FindPart(part) == nullptr) {
+      ShowMessage("select a frame on the part to place (the relation's frame on the moved part) first", true);
+      return;
+    }
+    QDialog d(this);
+    d.setWindowTitle("Define relation by placement");
+    auto* form = new QFormLayout(&d);
+    auto* base = new QComboBox(&d);
+    for (const FixtureSpec& f : doc_.spec().fixtures) base->addItem(Q(f.name));
+    for (const PartSpec& p : doc_.spec().parts)
+      if (p.name != part) base->addItem(Q(p.name));
+    auto* op = new QComboBox(&d);
+    op->addItem("(a new operation)");
+    for (const AssemblyOperationSpec& o : doc_.spec().assembly.operations)
+      if (o.moved == part) op->addItem(Q(o.id));
+    form->addRow("Part frame", new QLabel(Q(selected_.name) + " on " + Q(part), &d));
+    form->addRow("Onto", base);
+    form->addRow("Operation", op);
+    auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
+    form->addRow(bb);
+    connect(bb, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(bb, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    if (!interactive_ || d.exec() != QDialog::Accepted) return;
+    BeginRelationByPlacement(selected_.name, base->currentText().toStdString(),
+                             op->currentIndex() == 0 ? std::string() : op->currentText().toStdString());
+  });
+  a_place->setObjectName("relation_by_placement");
+  a_place->setToolTip("Move the selected frame's part into its assembled place with the handles: the relation "
+                      "(thesis Fig. 6.4) is taken from there; the part stays where it is");
+  QAction* a_here = assembly->addAction("Define Relation &Here", QKeySequence(Qt::CTRL | Qt::Key_Return), this,
+                                        [this] { DefineRelationHere(); });
+  a_here->setObjectName("relation_here");
+  a_here->setEnabled(false);
+  connect(viewport_, &Viewport::placementChanged, a_here, [this, a_here] {
+    a_here->setEnabled(viewport_->placing());
+    if (!viewport_->placing()) pending_relation_.reset();
+  });
+  assembly->addSeparator();
   assembly->addAction(sequence_->generate_action());
   assembly->addAction(sequence_->up_action());
   assembly->addAction(sequence_->down_action());
@@ -712,6 +759,47 @@ void MainWindow::AddFrame() {
   ShowMessage(r.ok ? "added frame " + Q(f.name) + " on " + Q(f.attached_to) : Q(r.message), !r.ok);
   Log(r.ok ? "added frame " + Q(f.name) + " on " + Q(f.attached_to) : Q(r.message), !r.ok);
   if (r.ok) SelectItem({ItemKind::kFrame, f.name});
+}
+
+EditResult MainWindow::BeginRelationByPlacement(const std::string& part_frame, const std::string& base,
+                                                const std::string& operation) {
+  Isometry3 X_PF;
+  const std::string part = doc_.model() ? FrameObject(*doc_.model(), part_frame, &X_PF) : std::string();
+  EditResult r;
+  if (part.empty() || doc_.model()->FindPart(part) == nullptr)
+    r = EditResult::Error("'" + part_frame + "' is not a frame on a part", "part_frame");
+  else if (SelectItem({ItemKind::kPart, part}); !viewport_->BeginPlacement(part))
+    r = EditResult::Error("the viewport cannot place '" + part + "' (no scene, or a run is shown)", "part");
+  if (!r.ok) {
+    ShowMessage(Q(r.message), true);
+    return r;
+  }
+  StudioDocument::RelationByPlacement rel;
+  rel.part_frame = part_frame;
+  rel.base = base;
+  rel.operation = operation;
+  pending_relation_ = rel;   // after BeginPlacement: its placementChanged clears a stale one
+  ShowMessage(QString("placing %1: drag its handles to where it is assembled on %2, then Ctrl+Return")
+                  .arg(Q(part), Q(base)),
+              false);
+  return r;
+}
+
+EditResult MainWindow::DefineRelationHere() {
+  const std::optional<Isometry3> X_WP = viewport_->placement();
+  if (!X_WP || !pending_relation_) {
+    const EditResult r = EditResult::Error("no part is being placed (Assembly > Define Relation by Placement)");
+    ShowMessage(Q(r.message), true);
+    return r;
+  }
+  StudioDocument::RelationByPlacement rel = *pending_relation_;
+  rel.X_WP_placed = *X_WP;
+  const EditResult r = doc_.DefineRelationByPlacement(rel);   // ends the placement (the scene is rebuilt)
+  viewport_->EndPlacement();
+  ShowMessage(r.ok ? QString("relation %1 defined by placement").arg(Q(rel.part_frame)) : Q(r.message), !r.ok);
+  Log(r.ok ? QString("relation %1 defined by placement onto %2").arg(Q(rel.part_frame), Q(rel.base)) : Q(r.message), !r.ok);
+  if (r.ok) SelectItem({ItemKind::kFrame, rel.target_frame.empty() ? rel.base + "_" + rel.part_frame : rel.target_frame});
+  return r;
 }
 
 EditResult MainWindow::SnapSelectedFrame(bool to_face_centre) {

@@ -11,6 +11,7 @@
 // under the cursor. The slots only call the document, the models and the viewport.
 
 #include <chrono>
+#include <optional>
 
 #include <QMainWindow>
 
@@ -85,6 +86,13 @@ class MainWindow : public QMainWindow {
   void AddObject(NewObjectKind kind, const QString& mesh_file = {});
   // Removes the selected station object through the document.
   EditResult RemoveSelected();
+  // Assembly > Define Relation by Placement (thesis Fig. 6.4): starts placing the part that
+  // `part_frame` is on (the viewport's placement), for operation `operation` ("" : a new
+  // one) onto `base`; DefineRelationHere then makes the relation where the part was placed
+  // (StudioDocument::DefineRelationByPlacement) and selects the new target frame.
+  EditResult BeginRelationByPlacement(const std::string& part_frame, const std::string& base,
+                                      const std::string& operation = {});
+  EditResult DefineRelationHere();
   // Edit > Snap Frame to Vertex / Face Centre on the selected frame.
   EditResult SnapSelectedFrame(bool to_face_centre);
   QString status_message() const;
@@ -134,6 +142,7 @@ class MainWindow : public QMainWindow {
   QAction* handle_actions_[3] = {};   // move, rotate, local axes
   QMenu* recent_menu_ = nullptr;
   QStringList recent_;
+  std::optional<StudioDocument::RelationByPlacement> pending_relation_;   // while placing
   bool resetting_ = false;
   QTimer* autosave_timer_ = nullptr;   // StudioDocument::Autosave every kAutosavePeriod
 };

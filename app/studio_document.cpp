@@ -747,6 +747,57 @@ EditResult StudioDocument::AddOperation(const AssemblyOperationSpec& op0, const 
   return Execute(new AssemblyEditCommand(this, "Add operation " + Q(op.id), std::move(s)));
 }
 
+EditResult StudioDocument::DefineRelationByPlacement(const RelationByPlacement& r) {
+  const std::string field = "assembly/operation[" + (r.operation.empty() ? std::string("?") : r.operation) + "]";
+  Isometry3 X_PF;
+  const std::string part = model_ ? FrameObject(*model_, r.part_frame, &X_PF) : "";
+  if (part.empty() || model_->FindPart(part) == nullptr)
+    return EditResult::Error(spec_.source_file + ": " + field + "/@part_frame: '" + r.part_frame +
+                                 "' is not a frame on a part (the relation's frame on the moved part)",
+                             field + "/@part_frame");
+  if (r.base == part)
+    return EditResult::Error(spec_.source_file + ": " + field + "/@base: the part cannot go onto itself", field + "/@base");
+  Isometry3 X_WB;
+  if (const FixtureSpec* f = model_->FindFixture(r.base)) X_WB = model_->FixturePose(*f);
+  else if (const PartSpec* p = model_->FindPart(r.base)) X_WB = p->X_WP;
+  else
+    return EditResult::Error(spec_.source_file + ": " + field + "/@base: no fixture or part '" + r.base + "'",
+                             field + "/@base");
+  StationSpec s = spec_;
+  FrameSpec target;
+  target.name = r.target_frame.empty() ? r.base + "_" + r.part_frame : r.target_frame;
+  target.attached_to = r.base;
+  // where the part's frame is with the part in its assembled place, in the base's frame
+  target.X_AF = X_WB.inverse() * r.X_WP_placed * X_PF;
+  target.X_AF.linear() = Quaternion(target.X_AF.rotation()).normalized().toRotationMatrix();
+  for (const FrameSpec& f : s.frames)
+    if (f.name == target.name)
+      return EditResult::Error(s.source_file + ": frame[" + target.name + "]/@name: a frame '" + target.name +
+                                   "' exists already (give the target frame another name)",
+                               "frame[" + target.name + "]/@name");
+  s.frames.push_back(target);
+  const std::string id = r.operation.empty() ? part + "_onto_" + r.base : r.operation;
+  AssemblyOperationSpec* op = nullptr;
+  for (AssemblyOperationSpec& x : s.assembly.operations)
+    if (x.id == id) op = &x;
+  if (op == nullptr) {
+    AssemblyOperationSpec n;
+    n.id = id;
+    n.moved = part;
+    n.base = r.base;
+    s.assembly.operations.push_back(Normalised(n));
+    op = &s.assembly.operations.back();
+  } else if (op->moved != part) {
+    return EditResult::Error(s.source_file + ": " + field + "/@moved: operation '" + id + "' moves '" + op->moved +
+                                 "', not '" + part + "'",
+                             "assembly/operation[" + id + "]/@moved");
+  }
+  op->part_frame = r.part_frame;
+  op->target_frame = target.name;
+  return Execute(new AssemblyEditCommand(this, "Define relation " + Q(r.part_frame) + " = " + Q(target.name) + " by placement",
+                                         std::move(s)));
+}
+
 EditResult StudioDocument::EditOperation(const std::string& id, const AssemblyOperationSpec& op0,
                                          const AssemblyGraspSpec* grasp) {
   const AssemblyOperationSpec op = Normalised(op0);

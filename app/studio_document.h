@@ -166,6 +166,19 @@ class StudioDocument : public QObject {
                            const AssemblyGraspSpec* grasp = nullptr);
   // Refused while another operation builds on it (its base or its after).
   EditResult RemoveOperation(const std::string& id);
+  // A relation defined by moving the part into its assembled place (thesis Fig. 6.4): with
+  // the part placed at X_WP_placed (world), a frame `target_frame` is made on `base` (a
+  // fixture or another part) where the part's frame `part_frame` then is, and operation
+  // `operation` gets the relation part_frame = target_frame (made when there is none: moved
+  // = the part, base = `base`). The part itself stays where it was. One undoable edit.
+  struct RelationByPlacement {
+    std::string operation;      // "" : "<part>_onto_<base>"
+    std::string part_frame;     // a frame on the moved part
+    std::string base;           // fixture or part
+    Isometry3 X_WP_placed = Isometry3::Identity();
+    std::string target_frame;   // "" : "<base>_<part_frame>"
+  };
+  EditResult DefineRelationByPlacement(const RelationByPlacement& r);
 
   // ---- the operation sequence (thesis 6.2-6.4, backend/library/assembly_planner) --------
   // The skill library the planner takes skills from ("" : the user's default library).

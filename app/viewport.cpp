@@ -87,6 +87,10 @@ void Viewport::Invalidate() {
 
 void Viewport::RebuildScene() {
   CancelHandleDrag();
+  if (placement_) {
+    placement_.reset();
+    emit placementChanged();
+  }
   run_data_.reset();
   run_model_.reset();
   data_.reset();
@@ -159,6 +163,10 @@ void Viewport::SetCamera(const render::OrbitCamera& camera) {
 void Viewport::SetSelection(const ItemRef& item) {
   if (item == selection_) return;
   CancelHandleDrag();
+  if (placement_ && !(item.kind == ItemKind::kPart && item.name == placement_->part)) {
+    placement_.reset();
+    emit placementChanged();
+  }
   selection_ = item;
   hover_axis_ = -1;
   Invalidate();
@@ -208,13 +216,42 @@ std::optional<Isometry3> Viewport::SelectionPose() const {
 }
 
 std::optional<Gizmo> Viewport::gizmo() const {
-  const std::optional<Isometry3> X_WO = SelectionPose();
+  std::optional<Isometry3> X_WO = SelectionPose();
   if (!X_WO) return std::nullopt;
+  if (placement_) X_WO = placement_->X_WO_now;
   Gizmo g;
   g.mode = gizmo_mode_;
   g.space = gizmo_space_;
   g.X_WO = drag_ ? drag_->X_WO : *X_WO;
   return g;
+}
+
+bool Viewport::BeginPlacement(const std::string& part) {
+  if (!cell_ || !data_ || run_data_) return false;
+  const int b = render::FindBody(*cell_, part);
+  if (b <= 0 || cell_->FindPartBody(part) != b) return false;
+  CancelHandleDrag();
+  SetSelection({ItemKind::kPart, part});
+  const Isometry3 X = BodyPose(data_->mj(), b);
+  placement_ = Placement{part, X, X};
+  Invalidate();
+  emit placementChanged();
+  return true;
+}
+
+void Viewport::EndPlacement() {
+  if (!placement_) return;
+  CancelHandleDrag();
+  placement_.reset();
+  Invalidate();
+  emit placementChanged();
+}
+
+std::optional<Isometry3> Viewport::placement() const {
+  if (!placement_) return std::nullopt;
+  for (const PartSpec& p : doc_->spec().parts)
+    if (p.name == placement_->part) return MovedLocalPose(p.X_WP, placement_->X_WO_start, placement_->X_WO_now);
+  return std::nullopt;
 }
 
 void Viewport::CancelHandleDrag() {
@@ -230,10 +267,18 @@ void Viewport::CancelHandleDrag() {
   }
 }
 
+Isometry3 Viewport::MovedPose() const {
+  // the rigid motion of the selection from the settled scene to where it is drawn
+  Isometry3 X = Isometry3::Identity();
+  if (placement_) X = placement_->X_WO_now * placement_->X_WO_start.inverse();
+  if (drag_) X = drag_->X_WO * drag_start_.X_WO.inverse() * X;
+  return X;
+}
+
 void Viewport::UpdatePreview() {
   const bool body = selection_.kind == ItemKind::kPart || selection_.kind == ItemKind::kFixture;
   const int b = body && data_ ? render::FindBody(*cell_, selection_.name) : -1;
-  if (!drag_ || b <= 0) {
+  if ((!drag_ && !placement_) || b <= 0) {
     preview_data_.reset();
     preview_model_.reset();
     return;
@@ -252,7 +297,7 @@ void Viewport::UpdatePreview() {
   std::copy(m->body_pos, m->body_pos + 3 * m->nbody, pm->body_pos);
   std::copy(m->body_quat, m->body_quat + 4 * m->nbody, pm->body_quat);
   // the body moved by the drag's rigid motion, wherever its pose is kept
-  const Isometry3 X_WB = drag_->X_WO * drag_start_.X_WO.inverse() * BodyPose(d, b);
+  const Isometry3 X_WB = MovedPose() * BodyPose(d, b);
   const Quaternion q(X_WB.rotation());
   const mjtNum pos[3] = {X_WB.translation().x(), X_WB.translation().y(), X_WB.translation().z()};
   const mjtNum quat[4] = {q.w(), q.x(), q.y(), q.z()};
@@ -305,12 +350,13 @@ const QImage& Viewport::RenderNow() {
     emit log(QString("viewport: frames: ") + e.what(), true);
   }
   UpdatePreview();
-  const Isometry3 X_drag = drag_ ? Isometry3(drag_->X_WO * drag_start_.X_WO.inverse()) : Isometry3::Identity();
+  const Isometry3 X_drag = MovedPose();
+  const bool moving = drag_ || placement_;
   for (render::FrameMarker& fm : o.frames) {
     if (selection_.kind == ItemKind::kFrame && fm.label == selection_.name) {
       fm.length = 0.08;
       if (drag_) fm.X_WF = drag_->X_WO;
-    } else if (drag_ && selection_.kind != ItemKind::kFrame) {
+    } else if (moving && selection_.kind != ItemKind::kFrame) {
       Isometry3 X_OF;   // frames on the dragged object go with it
       if (FrameObject(cell_->station(), fm.label, &X_OF) == selection_.name) fm.X_WF = X_drag * fm.X_WF;
     }
@@ -347,7 +393,11 @@ void Viewport::paintEvent(QPaintEvent*) {
   static const char* kViewNames[] = {"Iso", "Front", "Top", "Side"};
   QString caption = QString("%1 view   |   left-drag orbit   right-drag pan   wheel zoom   click select")
                         .arg(kViewNames[static_cast<int>(view_)]);
-  if (gizmo())
+  if (placement_)
+    caption = QString("Placing %1: drag its handles to the assembled place, then Assembly > Define Relation Here "
+                      "(Ctrl+Return); Esc cancels")
+                  .arg(QString::fromStdString(placement_->part));
+  else if (gizmo())
     caption += QString("   |   drag the %1 to %2 (W move, E rotate, L %3 axes)")
                    .arg(gizmo_mode_ == GizmoMode::kMove ? "arrows" : "rings")
                    .arg(gizmo_mode_ == GizmoMode::kMove ? "move" : "turn")
@@ -488,6 +538,12 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
     const Isometry3 before = drag_start_.X_WO;
     const int axis = drag_axis_;
     CancelHandleDrag();
+    if (d && placement_) {   // the placement goes on from here; the station is not edited
+      placement_->X_WO_now = d->X_WO;
+      Invalidate();
+      emit placementChanged();
+      return;
+    }
     if (d && d->amount != 0.0) {
       const EditResult r = MoveItemInWorld(doc_, item, before, d->X_WO);   // rebuilds the scene
       const bool move = gizmo_mode_ == GizmoMode::kMove;
@@ -527,6 +583,11 @@ void Viewport::keyPressEvent(QKeyEvent* e) {
       if (drag_axis_ >= 0) {
         CancelHandleDrag();
         emit cursorInfo("handle drag cancelled");
+        break;
+      }
+      if (placement_) {
+        EndPlacement();
+        emit cursorInfo("placement cancelled");
         break;
       }
       QWidget::keyPressEvent(e);

@@ -93,6 +93,15 @@ class Viewport : public QWidget {
   PixelView pixel_view() const;
   bool dragging_handle() const { return drag_axis_ >= 0; }
 
+  // Placing a part to define a relation (thesis Fig. 6.4): the part is selected and its
+  // handle drags move only a placement drawn in the scene (each drag goes on from the last);
+  // the station is not edited. placement() is the part's X_WP placed there (nullopt when not
+  // placing). Selecting something else or an edit of the station ends it.
+  bool BeginPlacement(const std::string& part);
+  void EndPlacement();
+  bool placing() const { return placement_.has_value(); }
+  std::optional<Isometry3> placement() const;
+
   // What a click at widget pixel (x, y) picks (as mouseReleaseEvent does).
   ItemRef PickAt(int x, int y);
   // The world point under widget pixel (x, y), if any.
@@ -104,6 +113,8 @@ class Viewport : public QWidget {
   void picked(const fc::studio::ItemRef& item);
   // Text for the status bar: the world point under the cursor, in mm.
   void cursorInfo(const QString& text);
+  // A placement began, moved or ended.
+  void placementChanged();
   void log(const QString& text, bool error);
 
  protected:
@@ -120,6 +131,9 @@ class Viewport : public QWidget {
   void Invalidate();
   // The world pose of the selected item in the settled scene (frames, parts, fixtures).
   std::optional<Isometry3> SelectionPose() const;
+  // The rigid motion (world) of the selection from the settled scene to where the placement
+  // and the drag put it.
+  Isometry3 MovedPose() const;
   // The scene with the dragged part or fixture where the drag puts it (preview_*).
   void UpdatePreview();
   void PaintGizmo(QPainter* p) const;
@@ -157,6 +171,11 @@ class Viewport : public QWidget {
   Vector2 drag_from_ = Vector2::Zero();
   Gizmo drag_start_;                        // the handle when the drag began
   std::optional<GizmoDrag> drag_;           // where the drag has it now
+  struct Placement {
+    std::string part;
+    Isometry3 X_WO_start, X_WO_now;         // the part's body in the settled scene, and placed
+  };
+  std::optional<Placement> placement_;
   std::unique_ptr<mjModel, MjModelDeleter> preview_model_;   // the scene with the dragged body moved
   std::unique_ptr<mjData, MjDataDeleter> preview_data_;
 };

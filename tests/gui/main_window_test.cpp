@@ -378,6 +378,66 @@ TEST_F(MainWindowTest, DraggingTheHandleMovesAndTurnsTheSelectionAsOneUndoableEd
   ASSERT_TRUE(w->grab().save(QString::fromStdString((dir / "main_window_rotate_handle.png").string())));
 }
 
+// Thesis Fig. 6.4 the way a user does it: the box's corner frame selected, Define Relation
+// by Placement, the box dragged by its handles onto the fixture's corner (top view for x and
+// y, front view for z), Ctrl+Return. The target frame lands where the placed box's corner
+// was, within the drags' pixel rounding of fixture_corner; the box stays in its tray.
+TEST_F(MainWindowTest, ARelationIsDefinedByDraggingThePartIntoItsAssembledPlace) {
+  Viewport* v = w->viewport();
+  StudioDocument* d = w->document();
+  const Isometry3 X_WP0 = Part(d, "gray_box").X_WP;
+  const Isometry3 X_PC = Frame(d, "box_corner").X_AF;
+  const Vector3 goal = d->model()->NominalFramePose("fixture_corner").translation();
+  ASSERT_FALSE(w->action("relation_here")->isEnabled());
+  ASSERT_TRUE(w->BeginRelationByPlacement("box_corner", "corner_fixture", "box_into_fixture").ok);
+  EXPECT_TRUE(v->placing());
+  EXPECT_TRUE(w->action("relation_here")->isEnabled());
+  EXPECT_EQ(w->selected(), (ItemRef{ItemKind::kPart, "gray_box"}));
+  // one drag along world axis i, by what is left to the goal
+  auto drag_axis = [&](int i, render::NamedView view) {
+    w->SetView(view);
+    v->RenderNow();
+    const std::optional<Gizmo> g = v->gizmo();
+    ASSERT_TRUE(g.has_value());
+    const PixelView pv = v->pixel_view();
+    const Vector3 corner = (*v->placement() * X_PC).translation();
+    const double left = goal[i] - corner[i];
+    const Vector3 a = Vector3::Unit(i), o = g->X_WO.translation();
+    const double L = g->Length(pv);
+    Drag(v, *pv.Project(o + 0.6 * L * a), *pv.Project(o + (0.6 * L + left) * a));
+  };
+  drag_axis(0, render::NamedView::kTop);
+  drag_axis(1, render::NamedView::kTop);
+  drag_axis(2, render::NamedView::kFront);
+  ASSERT_TRUE(v->placing());
+  const Isometry3 X_WP_placed = *v->placement();
+  const Vector3 placed_corner = (X_WP_placed * X_PC).translation();
+  EXPECT_LT((placed_corner - goal).norm(), 0.004) << (placed_corner - goal).transpose();
+  EXPECT_TRUE(Part(d, "gray_box").X_WP.isApprox(X_WP0, 0.0));   // placing edits nothing
+  const int undo0 = d->undo_stack()->count();
+  QImage placing = w->grab().toImage();
+  const fs::path dir = FC_GUI_ARTIFACT_DIR;
+  fs::create_directories(dir);
+  ASSERT_TRUE(placing.save(QString::fromStdString((dir / "main_window_relation_by_placement.png").string())));
+  w->action("relation_here")->trigger();
+  EXPECT_FALSE(v->placing());
+  EXPECT_EQ(d->undo_stack()->count(), undo0 + 1);
+  const FrameSpec& t = Frame(d, "corner_fixture_box_corner");
+  EXPECT_EQ(t.attached_to, "corner_fixture");
+  EXPECT_TRUE(d->model()->NominalFramePose(t.name).isApprox(X_WP_placed * X_PC, 1e-9));
+  EXPECT_EQ(d->spec().assembly.operations.at(0).target_frame, "corner_fixture_box_corner");
+  EXPECT_TRUE(Part(d, "gray_box").X_WP.isApprox(X_WP0, 0.0));
+  EXPECT_EQ(w->selected(), (ItemRef{ItemKind::kFrame, "corner_fixture_box_corner"}));
+  // Esc ends a placement without an edit
+  ASSERT_TRUE(w->BeginRelationByPlacement("box_corner", "corner_fixture").ok);
+  QTest::keyClick(v, Qt::Key_Escape);
+  EXPECT_FALSE(v->placing());
+  EXPECT_FALSE(w->DefineRelationHere().ok);
+  EXPECT_EQ(d->undo_stack()->count(), undo0 + 1);
+  // a frame not on a part is refused
+  EXPECT_FALSE(w->BeginRelationByPlacement("fixture_corner", "corner_fixture").ok);
+}
+
 TEST(MainWindowSettingsTest, RecentProjectsTheViewAndTheHandleAreRemembered) {
   testing::App();
   const fs::path cfg = fs::temp_directory_path() / ("fc_studio_settings_" + std::to_string(getpid()));

@@ -254,3 +254,75 @@ TEST(StudioMath, RotationToRpyInvertsXyzRpy) {
 
 }  // namespace
 }  // namespace fc::studio
+
+namespace fc::studio {
+namespace {
+
+// Thesis Fig. 6.4: the relation taken from the part moved into its assembled place. Placing
+// the box so that its corner frame lies on the fixture's corner frame must make a target
+// frame on the fixture where fixture_corner is (computed here from the nominal poses).
+TEST(StudioRelationTest, ARelationIsDefinedByPlacingThePart) {
+  testing::App();
+  StudioDocument doc;
+  ASSERT_TRUE(doc.Open(std::string(FC_SOURCE_DIR) + "/projects/box-in-fixture").ok);
+  const StationModel& m = *doc.model();
+  const FrameSpec* corner = m.FindFrame("box_corner");
+  ASSERT_NE(corner, nullptr);
+  ASSERT_EQ(corner->attached_to, "gray_box");
+  const Isometry3 X_WP0 = m.FindPart("gray_box")->X_WP;
+  const Isometry3 X_WC = m.NominalFramePose("fixture_corner");
+  StudioDocument::RelationByPlacement r;
+  r.part_frame = "box_corner";
+  r.base = "corner_fixture";
+  r.operation = "box_into_fixture";
+  r.X_WP_placed = X_WC * corner->X_AF.inverse();   // box_corner on fixture_corner
+  const int undo0 = doc.undo_stack()->count();
+  const EditResult e = doc.DefineRelationByPlacement(r);
+  ASSERT_TRUE(e.ok) << e.message;
+  EXPECT_EQ(doc.undo_stack()->count(), undo0 + 1);
+  const FrameSpec* t = doc.model()->FindFrame("corner_fixture_box_corner");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->attached_to, "corner_fixture");
+  EXPECT_TRUE(doc.model()->NominalFramePose(t->name).isApprox(X_WC, 1e-9));
+  const AssemblyOperationSpec& op = doc.spec().assembly.operations.at(0);
+  EXPECT_EQ(op.id, "box_into_fixture");
+  EXPECT_EQ(op.part_frame, "box_corner");
+  EXPECT_EQ(op.target_frame, "corner_fixture_box_corner");
+  EXPECT_TRUE(doc.model()->FindPart("gray_box")->X_WP.isApprox(X_WP0, 0.0));   // the box stays in its tray
+  // a new operation when none is named; a tilted, shifted placement lands in the frame too
+  StudioDocument::RelationByPlacement r2 = r;
+  r2.operation.clear();
+  r2.target_frame = "tilted_target";
+  r2.X_WP_placed = Isometry3(Eigen::AngleAxisd(0.3, Vector3::UnitZ())) * r.X_WP_placed;
+  ASSERT_TRUE(doc.DefineRelationByPlacement(r2).ok);
+  EXPECT_TRUE(doc.model()->NominalFramePose("tilted_target").isApprox(r2.X_WP_placed * corner->X_AF, 1e-9));
+  ASSERT_EQ(doc.spec().assembly.operations.size(), 2u);
+  EXPECT_EQ(doc.spec().assembly.operations[1].id, "gray_box_onto_corner_fixture");
+  EXPECT_EQ(doc.spec().assembly.operations[1].moved, "gray_box");
+  // undo: the first relation again, then the station as opened
+  doc.undo_stack()->undo();
+  EXPECT_EQ(doc.model()->FindFrame("tilted_target"), nullptr);
+  doc.undo_stack()->undo();
+  EXPECT_EQ(doc.model()->FindFrame("corner_fixture_box_corner"), nullptr);
+  EXPECT_EQ(doc.spec().assembly.operations.at(0).target_frame, "fixture_corner");
+  // refusals name the field
+  StudioDocument::RelationByPlacement bad = r;
+  bad.part_frame = "fixture_corner";   // on the fixture, not on a part
+  EditResult b = doc.DefineRelationByPlacement(bad);
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.field, "assembly/operation[box_into_fixture]/@part_frame") << b.message;
+  bad = r;
+  bad.base = "no_such_fixture";
+  b = doc.DefineRelationByPlacement(bad);
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.field, "assembly/operation[box_into_fixture]/@base") << b.message;
+  bad = r;
+  bad.target_frame = "box_grasp";   // taken
+  b = doc.DefineRelationByPlacement(bad);
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.field, "frame[box_grasp]/@name") << b.message;
+  EXPECT_EQ(doc.undo_stack()->index(), undo0);
+}
+
+}  // namespace
+}  // namespace fc::studio
