@@ -151,4 +151,10 @@ Isometry3 MovedLocalPose(const Isometry3& X_local, const Isometry3& X_WO_before,
   return X;
 }
 
+Isometry3 MovedWorldPose(const Isometry3& X_W, const Isometry3& X_WO_before, const Isometry3& X_WO_after) {
+  Isometry3 X = X_WO_after * X_WO_before.inverse() * X_W;
+  X.linear() = Quaternion(X.rotation()).normalized().toRotationMatrix();
+  return X;
+}
+
 }  // namespace fc::studio

@@ -76,5 +76,9 @@ std::optional<GizmoDrag> DragHandle(const Gizmo& g, int axis, const PixelView& v
 // the object it places moved from X_WO_before to X_WO_after in the world: the same rigid
 // motion applied on the object side, X_local * X_WO_before^-1 * X_WO_after.
 Isometry3 MovedLocalPose(const Isometry3& X_local, const Isometry3& X_WO_before, const Isometry3& X_WO_after);
+// A world pose the scene shows the object a little off at (a part's nominal X_WP, settled on
+// the table to X_WO_before) after the object was moved to X_WO_after: the world motion
+// applied on the world side, X_WO_after * X_WO_before^-1 * X_W (the settling offset kept).
+Isometry3 MovedWorldPose(const Isometry3& X_W, const Isometry3& X_WO_before, const Isometry3& X_WO_after);
 
 }  // namespace fc::studio

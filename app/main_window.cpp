@@ -380,10 +380,6 @@ void MainWindow::BuildActions() {
   // the toolbar says Undo / Redo; the menu and the tooltip say what ("Undo Move gray_box")
   a_undo->setIconText("Undo");
   a_redo->setIconText("Redo");
-  connect(doc_.undo_stack(), &QUndoStack::indexChanged, this, [this, a_undo, a_redo] {
-    a_undo->setToolTip(a_undo->text().remove('&'));
-    a_redo->setToolTip(a_redo->text().remove('&'));
-  });
   edit->addAction(a_undo);
   edit->addAction(a_redo);
   edit->addSeparator();
@@ -471,9 +467,14 @@ void MainWindow::BuildActions() {
     for (const PartSpec& p : doc_.spec().parts)
       if (p.name != part) base->addItem(Q(p.name));
     auto* op = new QComboBox(&d);
-    op->addItem("(a new operation)");
-    for (const AssemblyOperationSpec& o : doc_.spec().assembly.operations)
-      if (o.moved == part) op->addItem(Q(o.id));
+    auto fill_ops = [this, op, base, part] {   // the operations that put the part onto that base
+      op->clear();
+      op->addItem("(a new operation)");
+      for (const AssemblyOperationSpec& o : doc_.spec().assembly.operations)
+        if (o.moved == part && Q(o.base) == base->currentText()) op->addItem(Q(o.id));
+    };
+    fill_ops();
+    connect(base, &QComboBox::currentTextChanged, op, fill_ops);
     form->addRow("Part frame", new QLabel(Q(selected_.name) + " on " + Q(part), &d));
     form->addRow("Onto", base);
     form->addRow("Operation", op);
@@ -568,6 +569,9 @@ void MainWindow::BuildActions() {
     a->setShortcut(QKeySequence(hs[i].key));
     a->setToolTip(hs[i].tip);
     a->setCheckable(true);
+    // the keys act in the viewport only (the tree's type-ahead, the composer's tables keep them)
+    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    viewport_->addAction(a);
     if (i < 2) handles->addAction(a);
     handle_actions_[i] = a;
     tb->addAction(a);
@@ -672,7 +676,8 @@ void MainWindow::RememberProject(const QString& path) {
   recent_.removeAll(abs);
   recent_.prepend(abs);
   while (recent_.size() > kRecentProjects) recent_.removeLast();
-  UpdateRecentMenu();
+  // later: an Open Recent action may be the one running now, and the rebuild deletes it
+  QMetaObject::invokeMethod(this, &MainWindow::UpdateRecentMenu, Qt::QueuedConnection);
   if (!use_settings_) return;
   QSettings s;
   s.setValue("last_project", abs);
@@ -795,7 +800,7 @@ EditResult MainWindow::DefineRelationHere() {
   StudioDocument::RelationByPlacement rel = *pending_relation_;
   rel.X_WP_placed = *X_WP;
   const EditResult r = doc_.DefineRelationByPlacement(rel);   // ends the placement (the scene is rebuilt)
-  viewport_->EndPlacement();
+  if (r.ok) viewport_->EndPlacement();   // refused: the placement stays for another try
   ShowMessage(r.ok ? QString("relation %1 defined by placement").arg(Q(rel.part_frame)) : Q(r.message), !r.ok);
   Log(r.ok ? QString("relation %1 defined by placement onto %2").arg(Q(rel.part_frame), Q(rel.base)) : Q(r.message), !r.ok);
   if (r.ok) SelectItem({ItemKind::kFrame, rel.target_frame.empty() ? rel.base + "_" + rel.part_frame : rel.target_frame});

@@ -770,11 +770,11 @@ EditResult StudioDocument::DefineRelationByPlacement(const RelationByPlacement& 
   // where the part's frame is with the part in its assembled place, in the base's frame
   target.X_AF = X_WB.inverse() * r.X_WP_placed * X_PF;
   target.X_AF.linear() = Quaternion(target.X_AF.rotation()).normalized().toRotationMatrix();
-  for (const FrameSpec& f : s.frames)
-    if (f.name == target.name)
-      return EditResult::Error(s.source_file + ": frame[" + target.name + "]/@name: a frame '" + target.name +
-                                   "' exists already (give the target frame another name)",
-                               "frame[" + target.name + "]/@name");
+  try {
+    RequireNewName(s, target.name, "frame[" + target.name + "]/@name");
+  } catch (const InputError& e) {
+    return EditResult::Error(std::string(e.what()) + " (give the target frame another name)", e.field());
+  }
   s.frames.push_back(target);
   const std::string id = r.operation.empty() ? part + "_onto_" + r.base : r.operation;
   AssemblyOperationSpec* op = nullptr;
@@ -791,6 +791,10 @@ EditResult StudioDocument::DefineRelationByPlacement(const RelationByPlacement& 
     return EditResult::Error(s.source_file + ": " + field + "/@moved: operation '" + id + "' moves '" + op->moved +
                                  "', not '" + part + "'",
                              "assembly/operation[" + id + "]/@moved");
+  } else if (op->base != r.base) {   // the target frame would not be on what the part goes onto
+    return EditResult::Error(s.source_file + ": " + field + "/@base: operation '" + id + "' puts '" + part +
+                                 "' onto '" + op->base + "', not onto '" + r.base + "'",
+                             "assembly/operation[" + id + "]/@base");
   }
   op->part_frame = r.part_frame;
   op->target_frame = target.name;

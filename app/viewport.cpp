@@ -55,9 +55,9 @@ EditResult MoveItemInWorld(StudioDocument* doc, const ItemRef& item, const Isome
       for (const FrameSpec& f : s.frames)
         if (f.name == item.name) return doc->MoveFrame(f.name, MovedLocalPose(f.X_AF, X_WO_before, X_WO_after));
       break;
-    case ItemKind::kPart:
+    case ItemKind::kPart:   // its world pose is X_WP as the scene settled it: moved in the world
       for (const PartSpec& p : s.parts)
-        if (p.name == item.name) return doc->SetPartPose(p.name, MovedLocalPose(p.X_WP, X_WO_before, X_WO_after));
+        if (p.name == item.name) return doc->SetPartPose(p.name, MovedWorldPose(p.X_WP, X_WO_before, X_WO_after));
       break;
     case ItemKind::kFixture:
       for (const FixtureSpec& f : s.fixtures)
@@ -121,6 +121,8 @@ bool Viewport::ShowRunPose(const RunPose& pose) {
       static_cast<int>(pose.body_quat.size()) != 4 * m->nbody)
     return false;
   if (!run_model_) {
+    CancelHandleDrag();   // a run is shown: nothing is moved or placed by the handle
+    EndPlacement();
     run_model_.reset(mj_copyModel(nullptr, m));
     run_data_.reset(mj_makeData(run_model_.get()));
   }
@@ -248,10 +250,9 @@ void Viewport::EndPlacement() {
 }
 
 std::optional<Isometry3> Viewport::placement() const {
+  // the part's frame is its body's: where the part and its frames are drawn
   if (!placement_) return std::nullopt;
-  for (const PartSpec& p : doc_->spec().parts)
-    if (p.name == placement_->part) return MovedLocalPose(p.X_WP, placement_->X_WO_start, placement_->X_WO_now);
-  return std::nullopt;
+  return placement_->X_WO_now;
 }
 
 void Viewport::CancelHandleDrag() {
@@ -339,9 +340,11 @@ const QImage& Viewport::RenderNow() {
     return image_;
   }
   render::SceneOptions o;
-  // Shadows cost half the frame on llvmpipe: none while the camera is being dragged (the
-  // frame then meets the 30 ms of issue 5), drawn again when the drag ends.
+  // Shadows cost half the frame on llvmpipe, the frames' labels a sixth: none while the camera
+  // or a handle is being dragged (the frame then meets the 30 ms of issue 5), drawn again
+  // when the drag ends.
   o.shadows = !dragged_;
+  o.labels = !dragged_;
   std::vector<std::string> frames;
   for (const FrameSpec& f : cell_->station().spec.frames) frames.push_back(f.name);
   try {
@@ -352,15 +355,23 @@ const QImage& Viewport::RenderNow() {
   UpdatePreview();
   const Isometry3 X_drag = MovedPose();
   const bool moving = drag_ || placement_;
+  std::vector<render::FrameMarker> shown;
   for (render::FrameMarker& fm : o.frames) {
+    bool moves = false;
     if (selection_.kind == ItemKind::kFrame && fm.label == selection_.name) {
       fm.length = 0.08;
       if (drag_) fm.X_WF = drag_->X_WO;
+      moves = true;
     } else if (moving && selection_.kind != ItemKind::kFrame) {
       Isometry3 X_OF;   // frames on the dragged object go with it
-      if (FrameObject(cell_->station(), fm.label, &X_OF) == selection_.name) fm.X_WF = X_drag * fm.X_WF;
+      moves = FrameObject(cell_->station(), fm.label, &X_OF) == selection_.name;
+      if (moves) fm.X_WF = X_drag * fm.X_WF;
     }
+    // while a handle is dragged only the frames that move are drawn (a station's dozens of
+    // arrows cost the frame its budget)
+    if (drag_axis_ < 0 || moves) shown.push_back(std::move(fm));
   }
+  o.frames = std::move(shown);
   if (selection_.kind == ItemKind::kPart || selection_.kind == ItemKind::kFixture)
     o.highlight_body = render::FindBody(*cell_, selection_.name);
   try {

@@ -180,5 +180,24 @@ TEST(GizmoTest, MovedLocalPoseKeepsTheParentAndPlacesTheObjectWhereTheDragPutIt)
   EXPECT_TRUE((X_WA * X_AF_new).isApprox(X_WF_new, 1e-12));
 }
 
+TEST(GizmoTest, MovedWorldPoseKeepsTheSettlingOffset) {
+  // a part whose nominal pose X_WP settled 1 mm lower and a little turned: after a turn by 90
+  // degrees about z through the settled origin and a shift, the nominal pose keeps the same
+  // offset from the settled one, in the part's axes
+  Isometry3 X_WP = Isometry3::Identity();
+  X_WP.translation() = Vector3(0.3, 0.1, 0.021);
+  Isometry3 X_settle(Eigen::AngleAxisd(0.01, Vector3::UnitX()));
+  X_settle.translation() = Vector3(0, 0, -0.001);
+  const Isometry3 before = X_WP * X_settle;
+  Isometry3 after = Isometry3(Eigen::AngleAxisd(M_PI / 2, Vector3::UnitZ())) * before;
+  after.translation() = before.translation() + Vector3(0.05, 0, 0);
+  const Isometry3 X_WP_new = MovedWorldPose(X_WP, before, after);
+  EXPECT_TRUE((X_WP_new * X_settle).isApprox(after, 1e-12));
+  // a pure shift is a shift of the nominal pose
+  Isometry3 shifted = before;
+  shifted.translation() += Vector3(0.01, -0.02, 0.0);
+  EXPECT_TRUE(MovedWorldPose(X_WP, before, shifted).translation().isApprox(X_WP.translation() + Vector3(0.01, -0.02, 0.0)));
+}
+
 }  // namespace
 }  // namespace fc::studio

@@ -317,6 +317,16 @@ TEST(StudioRelationTest, ARelationIsDefinedByPlacingThePart) {
   EXPECT_FALSE(b.ok);
   EXPECT_EQ(b.field, "assembly/operation[box_into_fixture]/@base") << b.message;
   bad = r;
+  bad.base = "tray";   // box_into_fixture puts the box into corner_fixture
+  b = doc.DefineRelationByPlacement(bad);
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.field, "assembly/operation[box_into_fixture]/@base") << b.message;
+  bad = r;
+  bad.target_frame = "tray";   // a fixture's name: the station's one namespace
+  b = doc.DefineRelationByPlacement(bad);
+  EXPECT_FALSE(b.ok);
+  EXPECT_EQ(b.field, "frame[tray]/@name") << b.message;
+  bad = r;
   bad.target_frame = "box_grasp";   // taken
   b = doc.DefineRelationByPlacement(bad);
   EXPECT_FALSE(b.ok);
