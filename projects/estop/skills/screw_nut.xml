@@ -65,13 +65,14 @@
     <transition to="put-on"><travel chain="a" dir="y" le="-2.4" unit="mm"/></transition>
   </state>
 
-  <!-- 2. screw half a turn (to 180 degrees); z is force controlled, pressing 3 N, so the arm
+  <!-- 2. screw half a turn (to 180 degrees) at 300 deg/s (YuMi's joint 7: 400 at most),
+       slowing from 150 on; z is force controlled, pressing 3 N, so the arm
        follows the nut down the thread (and a nut on the pilot catches the thread); x and y stay where centring left them (force control on the
        estimate there would wander with the estimate's error while the wrist turns). A large side force is the
        lost grip of a tight nut pushing on the other arm (from the third revolution on), or
        a bad grip (before) -->
   <state id="screw" timeout="4" tare="true">
-    <velocity chain="a" dir="rz" value="120" unit="deg/s" a_max="8"/>
+    <velocity chain="a" dir="rz" value="300" unit="deg/s" a_max="25"/>
     <force chain="a" dir="z" value="-3" unit="N" impedance="axial"/>
     <transition to="tightened">
       <all>
@@ -88,14 +89,14 @@
         <force chain="a" dir="y" ge="30" unit="N"/><force chain="a" dir="y" le="-30" unit="N"/>
       </any>
     </transition>
-    <transition to="screw-stop"><position chain="a" dir="rz" ge="172" unit="deg"/></transition>
+    <transition to="screw-stop"><position chain="a" dir="rz" ge="150" unit="deg"/></transition>
   </state>
   <!-- stop at 180 degrees (the output accelerations are limited) before letting go -->
   <state id="screw-stop" timeout="3">
-    <position chain="a" dir="rz" value="180" unit="deg" v_max="0.3" a_max="8"/>
+    <position chain="a" dir="rz" value="180" unit="deg" v_max="5" a_max="25"/>
     <force chain="a" dir="z" value="0" unit="N" impedance="axial"/>
     <transition to="release">
-      <all><position chain="a" dir="rz" ge="179" unit="deg"/><position chain="a" dir="rz" le="181" unit="deg"/><time ge="0.3" unit="s"/></all>
+      <all><position chain="a" dir="rz" ge="179" unit="deg"/><position chain="a" dir="rz" le="181" unit="deg"/><time ge="0.15" unit="s"/></all>
       <increment counter="halfturns"/>
     </transition>
   </state>
@@ -110,18 +111,20 @@
        earlier they would drag it round with them, unscrewing part of the half turn -->
   <state id="opening" timeout="1">
     <position chain="a" dir="rz" value="180" unit="deg" v_max="0.3" a_max="8"/>
-    <transition to="turn-back"><time ge="0.25" unit="s"/></transition>
+    <transition to="turn-back"><time ge="0.3" unit="s"/></transition>
   </state>
   <state id="turn-back" timeout="4">
-    <position chain="a" dir="rz" value="0" unit="deg" v_max="3" a_max="8"/>
+    <position chain="a" dir="rz" value="0" unit="deg" v_max="4.5" a_max="15"/>
     <transition to="turn-settle"><position chain="a" dir="rz" le="3" unit="deg"/></transition>
   </state>
-  <!-- the wrist lags its reference: let it come to rest at 0 before the fingers close, or they
-       close on the nut at an angle -->
-  <state id="turn-settle" timeout="2">
-    <position chain="a" dir="rz" value="0" unit="deg" v_max="0.3" a_max="8"/>
+  <!-- the wrist lags its reference: let it come to rest near 0 before the fingers close, or
+       they close on the nut at an angle (1.5 degrees is a fraction of the hex's 60). A
+       turn-back that catches on the nut can overshoot by tens of degrees: come back at
+       2 rad/s, not creeping -->
+  <state id="turn-settle" timeout="3">
+    <position chain="a" dir="rz" value="0" unit="deg" v_max="2" a_max="15"/>
     <transition to="regrip">
-      <all><position chain="a" dir="rz" ge="-0.5" unit="deg"/><position chain="a" dir="rz" le="0.5" unit="deg"/><time ge="0.4" unit="s"/></all>
+      <all><position chain="a" dir="rz" ge="-1.5" unit="deg"/><position chain="a" dir="rz" le="1.5" unit="deg"/><time ge="0.1" unit="s"/></all>
     </transition>
   </state>
   <state id="regrip" timeout="2">
