@@ -502,7 +502,7 @@
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-12T09:30:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
   <skill name="screw_nut" version="2" matings="screw">
-    <description>Screw a nut onto a thread with two arms (thesis 3.3, Fig. 3.14), forces estimated from the motor torques: put it on by a search along the thread, retried from shifted positions when it lands on the bolt's end; centre it; screw half a turn per grip (YuMi's joint 7 turns +-168.5 degrees) at 300 deg/s, release, turn back at 4.5 rad/s, grip again as soon as the wrist is within 1.5 degrees of its start (version 2: 28 s for 3.5 turns in projects/screw-nut-yumi, version 1 47 s); a side force from the third revolution on, or four revolutions, end it, an earlier side force is a bad grip (release, move apart, grip again). Runs in projects/screw-nut-yumi.</description>
+    <description>Screw a nut onto a thread with two arms (thesis 3.3, Fig. 3.14), forces estimated from the motor torques: put it on by a search along the thread, retried from shifted positions when it lands on the bolt's end; centre it; screw 300 degrees per grip (five sixths of a turn: the wrist turns +-229 degrees and starts near -90) at 300 deg/s, release, turn back at 4.5 rad/s, grip again as soon as the wrist is within 1.5 degrees of its start (version 2: 24 s for 3.5 turns in projects/screw-nut-yumi; version 1, half a turn per grip at 120 deg/s: 47 s); a side force after three grips (2.5 revolutions), or five grips, end it, an earlier side force is a bad grip (release, move apart, grip again). Runs in projects/screw-nut-yumi.</description>
     <requires robots="yumi" arms="2" grippers="parallel" force_sensing="estimated ft_wrist" fixture="false"/>
     <parameter name="put_on_speed" type="double" unit="mm/s" default="4" min="1" max="10" visibility="basic" description="search speed down the thread axis" at="state[put-on]/velocity[z]/@value"/>
     <parameter name="contact_threshold" type="double" unit="N" default="-8" min="-20" max="-5" visibility="basic" description="estimated force that ends the put-on search (f1 z, robot side: negative; the estimate's error is some newtons)" at="state[put-on]/transition[1]/all/force[z]/@le state[put-on]/transition[2]/all/force[z]/@le state[put-on]/transition[3]/force[z]/@le"/>
@@ -510,7 +510,7 @@
     <parameter name="turn_speed" type="double" unit="deg/s" default="300" min="30" max="400" visibility="basic" description="screwing speed" at="state[screw]/velocity[rz]/@value"/>
     <parameter name="side_force_limit" type="double" unit="N" default="30" min="10" max="50" visibility="basic" description="side force in +x and +y (state screw) meaning a lost or bad grip; side_force_limit_neg sets -x and -y" at="state[screw]/transition[1]/all/any/force[1]/@ge state[screw]/transition[1]/all/any/force[3]/@ge state[screw]/transition[2]/any/force[1]/@ge state[screw]/transition[2]/any/force[3]/@ge"/>
     <parameter name="side_force_limit_neg" type="double" unit="N" default="-30" min="-50" max="-10" visibility="basic" description="side force in -x and -y (state screw) meaning a lost or bad grip" at="state[screw]/transition[1]/all/any/force[2]/@le state[screw]/transition[1]/all/any/force[4]/@le state[screw]/transition[2]/any/force[2]/@le state[screw]/transition[2]/any/force[4]/@le"/>
-    <parameter name="max_halfturns" type="int" default="8" min="2" max="12" visibility="basic" description="half turns after which the nut is taken as tight (four revolutions)" at="state[regrip]/transition[1]/counter[halfturns]/@ge"/>
+    <parameter name="max_grips" type="int" default="5" min="2" max="8" visibility="basic" description="grips (300 degrees each) after which the nut is taken as tight (4.2 revolutions)" at="state[regrip]/transition[1]/counter[grips]/@ge"/>
     <parameter name="max_misses" type="int" default="4" min="1" max="10" visibility="expert" description="misses of the thread before the skill fails" at="state[put-on]/transition[2]/all/counter[misses]/@ge"/>
     <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
 <!-- Nut screwing (thesis 3.3, Fig. 3.14) with two kinematic chains: chain a is the nut (f2,
@@ -518,8 +518,10 @@
      flange): z runs down the thread, rz turns the nut (positive tightens a right-hand
      thread); chain b holds the right arm, which holds the button, still in the world.
      Forces come from the arms' motor torques (no F/T sensor): robot side, in f1.
-     YuMi's joint 7 turns +-168.5 degrees, so one grip screws half a turn; the counter
-     #halfturns counts them (the thesis' #screws counted whole turns). -->
+     The wrist (ABB axis 6, the chain's last joint) turns +-229 degrees and starts the skill
+     near -90: one grip screws 300 degrees (five sixths of a turn, a multiple of the hex's 60,
+     so the fingers meet flats again) and ends near +210; the counter #grips counts them
+     (the thesis' #screws counted whole turns). -->
 <skill version="1" name="screw_nut" force_limit="60">
   <description>Put a nut on a thread and screw it tight with two arms, with recovery.</description>
   <frame id="w" xyz="0 0 0" rpy_deg="0 0 0"/>
@@ -579,11 +581,10 @@
     <transition to="put-on"><travel chain="a" dir="y" le="-2.4" unit="mm"/></transition>
   </state>
 
-  <!-- 2. screw half a turn (to 180 degrees) at 300 deg/s (YuMi's joint 7: 400 at most),
-       slowing from 150 on; z is force controlled, pressing 3 N, so the arm
+  <!-- 2. screw 300 degrees at 300 deg/s (the wrist: 400 at most), slowing from 270 on; z is force controlled, pressing 3 N, so the arm
        follows the nut down the thread (and a nut on the pilot catches the thread); x and y stay where centring left them (force control on the
        estimate there would wander with the estimate's error while the wrist turns). A large side force is the
-       lost grip of a tight nut pushing on the other arm (from the third revolution on), or
+       lost grip of a tight nut pushing on the other arm (after three grips, 2.5 revolutions), or
        a bad grip (before) -->
   <state id="screw" timeout="4" tare="true">
     <velocity chain="a" dir="rz" value="300" unit="deg/s" a_max="25"/>
@@ -594,7 +595,7 @@
           <force chain="a" dir="x" ge="30" unit="N"/><force chain="a" dir="x" le="-30" unit="N"/>
           <force chain="a" dir="y" ge="30" unit="N"/><force chain="a" dir="y" le="-30" unit="N"/>
         </any>
-        <counter name="halfturns" ge="6"/>
+        <counter name="grips" ge="3"/>
       </all>
     </transition>
     <transition to="recover">
@@ -603,18 +604,18 @@
         <force chain="a" dir="y" ge="30" unit="N"/><force chain="a" dir="y" le="-30" unit="N"/>
       </any>
     </transition>
-    <transition to="screw-stop"><position chain="a" dir="rz" ge="150" unit="deg"/></transition>
+    <transition to="screw-stop"><position chain="a" dir="rz" ge="270" unit="deg"/></transition>
   </state>
-  <!-- stop at 180 degrees (the output accelerations are limited) before letting go -->
+  <!-- stop at 300 degrees (the output accelerations are limited) before letting go -->
   <state id="screw-stop" timeout="3">
-    <position chain="a" dir="rz" value="180" unit="deg" v_max="5" a_max="25"/>
+    <position chain="a" dir="rz" value="300" unit="deg" v_max="5" a_max="25"/>
     <force chain="a" dir="z" value="0" unit="N" impedance="axial"/>
     <transition to="release">
-      <all><position chain="a" dir="rz" ge="179" unit="deg"/><position chain="a" dir="rz" le="181" unit="deg"/><time ge="0.15" unit="s"/></all>
-      <increment counter="halfturns"/>
+      <all><position chain="a" dir="rz" ge="299" unit="deg"/><position chain="a" dir="rz" le="301" unit="deg"/><time ge="0.15" unit="s"/></all>
+      <increment counter="grips"/>
     </transition>
   </state>
-  <!-- 3. release, turn back (the turns are absolute: 0 and 180 degrees from where the skill
+  <!-- 3. release, turn back (the turns are absolute: 0 and 300 degrees from where the skill
        started, so nothing creeps over the cycles), grip again; the screw state followed the
        nut down, so the fingers meet it where they left it -->
   <state id="release" timeout="2">
@@ -624,8 +625,8 @@
   <!-- the grasp is let go of at once, the fingers take a moment to clear the nut: turned back
        earlier they would drag it round with them, unscrewing part of the half turn -->
   <state id="opening" timeout="1">
-    <position chain="a" dir="rz" value="180" unit="deg" v_max="0.3" a_max="8"/>
-    <transition to="turn-back"><time ge="0.3" unit="s"/></transition>
+    <position chain="a" dir="rz" value="300" unit="deg" v_max="0.3" a_max="8"/>
+    <transition to="turn-back"><time ge="0.4" unit="s"/></transition>
   </state>
   <state id="turn-back" timeout="4">
     <position chain="a" dir="rz" value="0" unit="deg" v_max="4.5" a_max="15"/>
@@ -643,8 +644,8 @@
   </state>
   <state id="regrip" timeout="2">
     <gripper arm="arm" action="close" part="nut"/>
-    <!-- four revolutions without a side force: tight (the button slid in its gripper) -->
-    <transition to="tightened"><counter name="halfturns" ge="8"/></transition>
+    <!-- five grips (4.2 revolutions) without a side force: tight (the button slid in its gripper) -->
+    <transition to="tightened"><counter name="grips" ge="5"/></transition>
     <transition to="screw"><gripped arm="arm" holding="true"/></transition>
     <transition to="fail" reason="the nut is not between the fingers"><gripped arm="arm" holding="false"/></transition>
   </state>

@@ -508,10 +508,10 @@ TEST(ScrewNutTest, TheNutIsPickedPushedIntoPlaceAndScrewedTightWithEstimatedForc
   EXPECT_LT(t->turns, 3.8);
   EXPECT_GT(t->clamp_force, 10.0);   // tight against the seat
   EXPECT_GE(t->grip_slips, 1);       // the grip was lost on the tight nut
-  // half a turn per grip: eight grips for the four revolutions of Fig. 3.14's limit (a bad
-  // grip's recovery grips again and screws on in the same half turn)
-  EXPECT_EQ(StepCount(r, "screw"), 8 + StepCount(r, "recover"));
-  EXPECT_EQ(StepCount(r, "regrip"), 8);
+  // 300 degrees per grip: five grips for the skill's limit of 4.2 revolutions (a bad grip's
+  // recovery grips again and screws on in the same grip's turn)
+  EXPECT_EQ(StepCount(r, "screw"), 5 + StepCount(r, "recover"));
+  EXPECT_EQ(StepCount(r, "regrip"), 5);
   EXPECT_EQ(StepCount(r, "put-on"), 1);
 }
 
@@ -576,7 +576,7 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   EXPECT_TRUE(t->engaged);
   EXPECT_GT(t->turns, 2.8);
   EXPECT_LT(t->turns, 3.8);
-  EXPECT_GE(StepCount(r, "screw"), 6);
+  EXPECT_GE(StepCount(r, "screw"), 4);   // 300 degrees a grip: tight in the fourth or fifth
   // screwed tight: clamping the case against the flange, the grip lost on the tight nut
   EXPECT_GT(t->clamp_force, 10.0);
   EXPECT_GE(t->grip_slips, 1);
