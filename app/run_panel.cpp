@@ -185,10 +185,13 @@ RunPanel::RunPanel(StudioDocument* doc, Viewport* viewport, bool interactive, QW
   lay->addWidget(split, 1);
   lay->addWidget(outcome_);
 
-  // a finished run: the machine of the state clicked
+  // a finished run: the state clicked, shaded in the plot with its threshold and drawn in its
+  // machine
   connect(states_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     if (item == nullptr || controller_->busy() || !controller_->has_result()) return;
-    ShowMachine(states_->indexOfTopLevelItem(item), controller_->result().steps);
+    const RunResult& r = controller_->result();
+    ShowActiveState(states_->indexOfTopLevelItem(item), r.samples.empty() ? 0.0 : r.samples.back().t, r.steps,
+                    r.logged_sensor);
   });
   connect(controller_, &RunController::updated, this, &RunPanel::OnUpdate);
   connect(controller_, &RunController::phaseChanged, this, &RunPanel::UpdateActions);

@@ -6,7 +6,7 @@
 // in N against t in s, the active state's interval shaded and its threshold dashed) and the
 // viewport animated with the run's pose, the active skill's state machine drawn with the
 // active state highlighted and the ones it went through tinted (a finished run: the state of
-// the row clicked), all refreshed at RunController::kPublishPeriod.
+// the row clicked, in the plot too), all refreshed at RunController::kPublishPeriod.
 // "Open report" writes the finished run's report into PROJECT/reports/seed-N/ and opens
 // report.html. The slots only call the controller, the viewport and the chart.
 

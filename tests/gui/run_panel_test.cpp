@@ -291,6 +291,15 @@ TEST_F(RunPanelTest, RunFromTheDockPlotsAnimatesAndReports) {
   EXPECT_EQ(p->machine_view()->machine_name(), r.steps[first_skill].skill);
   EXPECT_EQ(p->machine_view()->active_state(), r.steps[first_skill].name);
   EXPECT_GT(p->machine_view()->state_items(), 0);
+  // and in the plot: its interval shaded, its threshold dashed, its name in the title
+  ASSERT_EQ(p->series("state")->count(), 2);
+  EXPECT_EQ(p->series("state")->at(0).x(), r.steps[first_skill].t_start);
+  EXPECT_EQ(p->series("state")->at(1).x(), r.steps[first_skill].t_end);
+  ASSERT_EQ(p->series("threshold")->count(), 2);
+  EXPECT_EQ(p->series("threshold")->at(0).y(), r.steps[first_skill].threshold);
+  EXPECT_TRUE(p->chart()->title().contains(QString::fromStdString(r.steps[first_skill].name)));
+  // back to the last step, as the run ended
+  p->states()->setCurrentItem(p->states()->topLevelItem(static_cast<int>(r.steps.size()) - 1));
   EXPECT_EQ(p->progress()->value(), 1000);
   EXPECT_TRUE(p->outcome_text().contains("succeeded")) << p->outcome_text().toStdString();
   EXPECT_TRUE(p->outcome_text().contains(QString::number(r.cycle_time_s, 'f', 3)));
