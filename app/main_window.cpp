@@ -803,7 +803,7 @@ EditResult MainWindow::DefineRelationHere() {
   if (r.ok) viewport_->EndPlacement();   // refused: the placement stays for another try
   ShowMessage(r.ok ? QString("relation %1 defined by placement").arg(Q(rel.part_frame)) : Q(r.message), !r.ok);
   Log(r.ok ? QString("relation %1 defined by placement onto %2").arg(Q(rel.part_frame), Q(rel.base)) : Q(r.message), !r.ok);
-  if (r.ok) SelectItem({ItemKind::kFrame, rel.target_frame.empty() ? rel.base + "_" + rel.part_frame : rel.target_frame});
+  if (r.ok) SelectItem({ItemKind::kFrame, rel.TargetFrame()});
   return r;
 }
 

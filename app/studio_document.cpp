@@ -765,7 +765,7 @@ EditResult StudioDocument::DefineRelationByPlacement(const RelationByPlacement& 
                              field + "/@base");
   StationSpec s = spec_;
   FrameSpec target;
-  target.name = r.target_frame.empty() ? r.base + "_" + r.part_frame : r.target_frame;
+  target.name = r.TargetFrame();
   target.attached_to = r.base;
   // where the part's frame is with the part in its assembled place, in the base's frame
   target.X_AF = X_WB.inverse() * r.X_WP_placed * X_PF;

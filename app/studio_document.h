@@ -177,6 +177,7 @@ class StudioDocument : public QObject {
     std::string base;           // fixture or part
     Isometry3 X_WP_placed = Isometry3::Identity();
     std::string target_frame;   // "" : "<base>_<part_frame>"
+    std::string TargetFrame() const { return target_frame.empty() ? base + "_" + part_frame : target_frame; }
   };
   EditResult DefineRelationByPlacement(const RelationByPlacement& r);
 

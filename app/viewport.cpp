@@ -193,16 +193,6 @@ PixelView Viewport::pixel_view() const {
                    std::max(16, height())};
 }
 
-namespace {
-Isometry3 BodyPose(const mjData* d, int b) {
-  Isometry3 X = Isometry3::Identity();
-  X.translation() = Vector3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
-  X.linear() = Quaternion(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2], d->xquat[4 * b + 3])
-                   .normalized()
-                   .toRotationMatrix();
-  return X;
-}
-}  // namespace
 
 std::optional<Isometry3> Viewport::SelectionPose() const {
   if (!data_ || run_data_) return std::nullopt;
@@ -210,7 +200,7 @@ std::optional<Isometry3> Viewport::SelectionPose() const {
     if (selection_.kind == ItemKind::kFrame) return render::FramePoseNow(*data_, selection_.name);
     if (selection_.kind == ItemKind::kPart || selection_.kind == ItemKind::kFixture) {
       const int b = render::FindBody(*cell_, selection_.name);
-      if (b > 0) return BodyPose(data_->mj(), b);
+      if (b > 0) return data_->TrueBodyPose(b);   // what the scene shows
     }
   } catch (const std::exception&) {   // a frame the scene does not know (yet): no handle
   }
@@ -234,7 +224,7 @@ bool Viewport::BeginPlacement(const std::string& part) {
   if (b <= 0 || cell_->FindPartBody(part) != b) return false;
   CancelHandleDrag();
   SetSelection({ItemKind::kPart, part});
-  const Isometry3 X = BodyPose(data_->mj(), b);
+  const Isometry3 X = data_->TrueBodyPose(b);
   placement_ = Placement{part, X, X};
   Invalidate();
   emit placementChanged();
@@ -298,7 +288,7 @@ void Viewport::UpdatePreview() {
   std::copy(m->body_pos, m->body_pos + 3 * m->nbody, pm->body_pos);
   std::copy(m->body_quat, m->body_quat + 4 * m->nbody, pm->body_quat);
   // the body moved by the drag's rigid motion, wherever its pose is kept
-  const Isometry3 X_WB = MovedPose() * BodyPose(d, b);
+  const Isometry3 X_WB = MovedPose() * data_->TrueBodyPose(b);
   const Quaternion q(X_WB.rotation());
   const mjtNum pos[3] = {X_WB.translation().x(), X_WB.translation().y(), X_WB.translation().z()};
   const mjtNum quat[4] = {q.w(), q.x(), q.y(), q.z()};
@@ -310,7 +300,7 @@ void Viewport::UpdatePreview() {
     std::copy(pos, pos + 3, pd->mocap_pos + 3 * m->body_mocapid[b]);
     std::copy(quat, quat + 4, pd->mocap_quat + 4 * m->body_mocapid[b]);
   } else {
-    const Isometry3 X_PB = BodyPose(d, m->body_parentid[b]).inverse() * X_WB;
+    const Isometry3 X_PB = data_->TrueBodyPose(m->body_parentid[b]).inverse() * X_WB;
     const Quaternion qp(X_PB.rotation());
     for (int i = 0; i < 3; ++i) pm->body_pos[3 * b + i] = X_PB.translation()[i];
     pm->body_quat[4 * b] = qp.w();
