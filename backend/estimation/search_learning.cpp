@@ -25,6 +25,8 @@ void CheckParams(const SearchScheduleParams& p) {
   FC_DEMAND(std::isfinite(p.k_sigma) && p.k_sigma >= 0.0);
   FC_DEMAND(std::isfinite(p.deceleration) && p.deceleration > 0.0);
   FC_DEMAND(std::isfinite(p.min_margin) && p.min_margin >= 0.0);
+  FC_DEMAND(std::isfinite(p.rot_deceleration) && p.rot_deceleration > 0.0);
+  FC_DEMAND(std::isfinite(p.rot_min_margin) && p.rot_min_margin >= 0.0);
   FC_DEMAND(p.min_executions >= 1);
 }
 
@@ -207,7 +209,7 @@ SearchSchedule::SearchSchedule(double nominal_speed)
 }
 
 SearchSchedule::SearchSchedule(double nominal_speed, const SearchStatistics& stats,
-                               const SearchScheduleParams& params)
+                               const SearchScheduleParams& params, SearchMotion motion)
     : SearchSchedule(nominal_speed) {
   CheckParams(params);
   if (stats.count < params.min_executions) return;
@@ -215,8 +217,11 @@ SearchSchedule::SearchSchedule(double nominal_speed, const SearchStatistics& sta
   fast_speed_ = params.speed_factor * nominal_speed;
   const double v_s = std::abs(nominal_speed), v_f = std::abs(fast_speed_);
   const double d_near = std::min(stats.mean - params.k_sigma * stats.stddev(), stats.min);
-  const double d_brake = (v_f * v_f - v_s * v_s) / (2.0 * params.deceleration);
-  const double d_switch = d_near - d_brake - params.min_margin;
+  const bool rot = motion == SearchMotion::kRotation;
+  const double deceleration = rot ? params.rot_deceleration : params.deceleration;
+  const double margin = rot ? params.rot_min_margin : params.min_margin;
+  const double d_brake = (v_f * v_f - v_s * v_s) / (2.0 * deceleration);
+  const double d_switch = d_near - d_brake - margin;
   // No room for a fast phase: nominal everywhere, even when moving backwards at the start.
   switch_distance_ = d_switch > 0.0 ? d_switch : -kInf;
 }
@@ -240,9 +245,10 @@ const SearchStatistics* SearchLearning::Find(const std::string& key) const {
   return it == searches_.end() ? nullptr : &it->second;
 }
 
-SearchSchedule SearchLearning::Schedule(const std::string& key, double nominal_speed) const {
+SearchSchedule SearchLearning::Schedule(const std::string& key, double nominal_speed,
+                                        SearchMotion motion) const {
   const SearchStatistics* s = Find(key);
-  return s ? SearchSchedule(nominal_speed, *s, params_) : SearchSchedule(nominal_speed);
+  return s ? SearchSchedule(nominal_speed, *s, params_, motion) : SearchSchedule(nominal_speed);
 }
 
 bool SearchLearning::Forget(const std::string& key) { return searches_.erase(key) > 0; }

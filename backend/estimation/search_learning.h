@@ -15,13 +15,15 @@
 //
 // The step at d_switch assumes the velocity controller of the search output brakes at
 // `deceleration` or harder (ConstraintSpec6::a_max >= deceleration); the search is then
-// back at the nominal speed min_margin before d_near. The observed minimum keeps the schedule
+// back at the nominal speed min_margin before d_near. A rotational search (a turn until a
+// contact, e.g. the snapfit's rotation onto the lips, thesis Fig. 3.4 state 5) is scheduled
+// the same way in radians with its own deceleration and margin. The observed minimum keeps the schedule
 // conservative while the standard deviation rests on few samples.
 //
 // The learned distributions persist in a small text file, one line per search:
 //   forcecell-search-learning 1
 //   "snapfit/search_z" n=7 mean=0.0502 std=0.00041 min=0.0496 max=0.0508 m2=1.0086e-06
-// keys in double quotes (\" \\ \n escaped); distances in m; m2 is the sum of squared
+// keys in double quotes (\" \\ \n escaped); distances in m (rad for rotational searches); m2 is the sum of squared
 // deviations from the mean (the running state), std = sqrt(m2 / (n - 1)) is written for the
 // reader and checked on load. Blank lines and lines starting with '#' are ignored.
 
@@ -45,11 +47,17 @@ struct SearchStatistics {
   double stddev() const;                                                  // [m]
 };
 
+enum class SearchMotion { kTranslation, kRotation };
+
 struct SearchScheduleParams {
   double speed_factor = 4.0;   // fast speed = speed_factor * nominal (thesis 4.4: 4) [-]
   double k_sigma = 3.0;        // standard deviations kept as margin before the mean [-]
   double deceleration = 0.5;   // acceleration limit for slowing down [m/s^2]
   double min_margin = 0.002;   // nominal speed at least this far before d_near [m]
+  // Rotational searches: the default a_max of a rotational velocity output (skill files) and
+  // 2 degrees of margin.
+  double rot_deceleration = 2.0;   // [rad/s^2]
+  double rot_min_margin = 0.035;   // [rad]
   int min_executions = 5;      // no learning effect before this many recordings
 };
 
@@ -61,10 +69,11 @@ class SearchSchedule {
   // search direction's and every returned speed carries it [m/s].
   explicit SearchSchedule(double nominal_speed);
   SearchSchedule(double nominal_speed, const SearchStatistics& stats,
-                 const SearchScheduleParams& params);
+                 const SearchScheduleParams& params,
+                 SearchMotion motion = SearchMotion::kTranslation);
 
   // Velocity reference along the search direction at distance_travelled (>= 0 when moving
-  // as commanded) from the search's start [m] -> [m/s].
+  // as commanded) from the search's start [m] -> [m/s] (rotations: [rad] -> [rad/s]).
   double SearchSpeedAt(double distance_travelled) const {
     return distance_travelled < switch_distance_ ? fast_speed_ : nominal_speed_;
   }
@@ -91,8 +100,9 @@ class SearchLearning {
   // nullptr while nothing is recorded under key.
   const SearchStatistics* Find(const std::string& key) const;
   // The schedule for the next execution of key at nominal_speed [m/s]: nominal everywhere
-  // until params().min_executions contacts are recorded.
-  SearchSchedule Schedule(const std::string& key, double nominal_speed) const;
+  // until params().min_executions contacts are recorded. Rotational searches: rad, rad/s.
+  SearchSchedule Schedule(const std::string& key, double nominal_speed,
+                          SearchMotion motion = SearchMotion::kTranslation) const;
   // Forgets one search (e.g. after the fixture moved); returns whether it was known.
   bool Forget(const std::string& key);
 

@@ -55,6 +55,14 @@ bool ReportLearning(const Project& project, const std::shared_ptr<const SimCell>
   log << "learning: seed " << before.seed << " again with the learned searches: "
       << after.outcome << ", cycle time " << after.cycle_time_s << " s (was "
       << before.cycle_time_s << " s)\n";
+  // The skills' own times (thesis 4.4's 8.6 s -> 3.6 s is the snapfit's), by row of
+  // thesis Table 3.1; a skill that runs twice in a program has two rows.
+  const std::vector<SkillTiming> skills_before = SkillTimings(before);
+  const std::vector<SkillTiming> skills_after = SkillTimings(after);
+  for (size_t i = 0; i < skills_before.size() && i < skills_after.size(); ++i)
+    if (skills_before[i].kind == "skill" && skills_after[i].name == skills_before[i].name)
+      log << "learning: skill " << skills_before[i].name << " " << skills_before[i].duration
+          << " s -> " << skills_after[i].duration << " s\n";
   WriteStateComparisonPng(
       {before, after},
       {"without learning (seed " + std::to_string(before.seed) + ")",

@@ -48,9 +48,10 @@
   <!-- 5: turn around the contact (f2) until the trailing end lands on the lips; the y force
        holds the leading end against the far end, a torque about the contact. (No grasp
        estimate here: the leading end touches only the far end, so the contact is not held
-       in z as the filter's model (4.1) needs; projects/grasp-estimation-irb140 does that.) -->
+       in z as the filter's model (4.1) needs; projects/grasp-estimation-irb140 does that.)
+       A guarded turn: learned like the searches (4x where the lips are not expected). -->
   <state id="rotate" frame="f1" tool="tip" timeout="4">
-    <velocity dir="rx" value="10" unit="deg/s"/>
+    <velocity dir="rx" value="10" unit="deg/s" learn="true"/>
     <force dir="x" value="1" unit="N" impedance="side"/>
     <force dir="y" value="-2" unit="N" impedance="side"/>
     <transition to="seat">
@@ -60,9 +61,10 @@
       </any>
     </transition>
   </state>
-  <!-- 6: level the switch and lower it onto the lips; x free so the lips centre it -->
+  <!-- 6: level the switch and lower it onto the lips; x free so the lips centre it. As fast
+       as on YuMi: the lips' springs take the contact (peak 10-13 N, as at 5 mm/s) -->
   <state id="seat" frame="f1" tool="tip" timeout="3">
-    <velocity dir="z" value="-5" unit="mm/s"/>
+    <velocity dir="z" value="-10" unit="mm/s"/>
     <position dir="rx" value="0" unit="deg"/>
     <force dir="x" value="0" unit="N" impedance="side"/>
     <force dir="y" value="-1" unit="N" impedance="side"/>

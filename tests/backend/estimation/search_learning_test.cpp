@@ -113,6 +113,37 @@ TEST(SearchSchedule, NominalUntilEnoughExecutionsThenSwitchesAtTheComputedDistan
   EXPECT_EQ(neg.SearchSpeedAt(0.3), -v);
 }
 
+// A turn until a contact (the snapfit's rotation onto the lips): the same rule in radians,
+// with the rotational deceleration and margin. Contacts at 14 +- 0.3 degrees, 10 deg/s.
+TEST(SearchSchedule, RotationalSearchUsesTheRotationalDecelerationAndMargin) {
+  SearchScheduleParams p;
+  p.rot_deceleration = 2.0;
+  p.rot_min_margin = 0.035;
+  SearchLearning learning(p);
+  const double deg = M_PI / 180.0, w = 10 * deg;
+  std::vector<double> x;
+  for (int i = 0; i < 6; ++i) {
+    x.push_back((14.0 + 0.3 * ((i % 3) - 1)) * deg);
+    learning.Record("snapfit/rotate", x.back());
+  }
+  const SearchSchedule s = learning.Schedule("snapfit/rotate", w, SearchMotion::kRotation);
+  ASSERT_TRUE(s.learned());
+  SearchScheduleParams as_rot = p;  // the translational formula with the rotational numbers
+  as_rot.deceleration = p.rot_deceleration;
+  as_rot.min_margin = p.rot_min_margin;
+  const double d_switch = ExpectedSwitch(x, w, as_rot);
+  EXPECT_NEAR(s.switch_distance(), d_switch, 1e-15);
+  // (40^2 - 10^2) (deg/s)^2 / (2 * 2 rad/s^2) = 6.5 deg to brake, 2 deg of margin, the
+  // nearest contact 13.7 - 3 sigma: the fast phase ends near 4.6 degrees.
+  EXPECT_GT(d_switch, 3.0 * deg);
+  EXPECT_LT(d_switch, 6.0 * deg);
+  EXPECT_EQ(s.SearchSpeedAt(d_switch - 1e-9), 4.0 * w);
+  EXPECT_EQ(s.SearchSpeedAt(d_switch + 1e-9), w);
+  // The translational margins would leave (almost) no room to slow down over 14 degrees.
+  const SearchSchedule as_translation = learning.Schedule("snapfit/rotate", w);
+  EXPECT_NE(as_translation.switch_distance(), s.switch_distance());
+}
+
 TEST(SearchSchedule, NoFastPhaseWhenTheContactIsTooClose) {
   SearchLearning learning;
   for (int i = 0; i < 5; ++i) learning.Record("k", 0.003);  // closer than brake + margin

@@ -280,12 +280,12 @@ TEST(SkillLibrary, FclibRoundTripAndSelection) {
   EXPECT_EQ(copy.Show("peg_in_hole").provenance.runs, 1);
   EXPECT_EQ(Names(copy.SearchText("thread")), (std::set<std::string>{"screw_nut"}));
 
-  lib.Add(MakeRecord("snapfit_irb140", -3));  // version 2
+  lib.Add(MakeRecord("snapfit_irb140", -3));  // version 3 (the default library has 1 and 2)
   lib.ExportFclib(dir / "some.fclib", {ParseSkillSelector("snapfit_irb140"), ParseSkillSelector("shieldcan@1")});
   SkillLibrary some(dir / "some.db");
   some.ImportFile(dir / "some.fclib");
-  EXPECT_EQ(some.CountRecords(), 3);
-  EXPECT_EQ(some.Versions("snapfit_irb140"), (std::vector<int>{1, 2}));
+  EXPECT_EQ(some.CountRecords(), 4);
+  EXPECT_EQ(some.Versions("snapfit_irb140"), (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(some.Show("shieldcan").content_hash, lib.Show("shieldcan").content_hash);
   EXPECT_THROW(lib.ExportFclib(dir / "x.fclib", {ParseSkillSelector("nope")}), InputError);
   EXPECT_THROW(ParseSkillSelector("snapfit@x"), InputError);
