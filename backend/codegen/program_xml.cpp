@@ -108,6 +108,11 @@ class Writer {
         x_.PushAttribute("tool", in.tool.c_str());
         x_.PushAttribute("speed", Num(in.speed, 6).c_str());
         if (in.kind == K::kMoveL) x_.PushAttribute("rot_speed_deg", Num(in.rot_speed * 180.0 / M_PI, 4).c_str());
+        if (!in.wobj_arm.empty()) {
+          x_.PushAttribute("wobj_arm", in.wobj_arm.c_str());
+          x_.PushAttribute("wobj_tool", in.wobj_tool.c_str());
+          x_.PushAttribute("wobj_frame", in.wobj_frame.c_str());
+        }
         const Isometry3 X_WT = p_.station.NominalFramePose(in.target);
         const Isometry3 X_BT = X_WB(in.arm).inverse() * X_WT;
         const Isometry3 X_BE = X_BT * p_.station.FindTool(in.tool)->X_ET.inverse();

@@ -256,6 +256,12 @@ class ModuleWriter {
       }
       case K::kMoveL: {
         body_.push_back(Where(in));
+        if (!in.wobj_arm.empty())
+          // MultiMove's coordinated motion needs the other task's mechanical unit in the
+          // work object (ufmec) and SyncMoveOn; the module keeps the nominal target.
+          body_.push_back("! coordinated: the target rides on " + in.wobj_arm + "'s " +
+                          in.wobj_tool + " as taught at " + in.wobj_frame +
+                          " (nominal target below)");
         Override(100);
         std::string decl, wobj;
         const std::string v = SpeedName(in, &decl);

@@ -668,10 +668,21 @@ void Run::StartNative(const Instruction& in, const std::string& field_prefix) {
       data_.MoveJ(a, q_target, in.speed);
       break;
     }
-    case Instruction::Kind::kMoveL:
-      data_.MoveL(a, p_.station.NominalFramePose(in.target), p_.station.FindTool(in.tool)->X_ET,
-                  in.speed, in.rot_speed);
+    case Instruction::Kind::kMoveL: {
+      Isometry3 X_WT = p_.station.NominalFramePose(in.target);
+      if (!in.wobj_arm.empty()) {
+        // The work object rides on the other arm's tool: where its measured joints put it now
+        // (what the robot controller knows; never the simulator's truth).
+        const int a2 = ArmIndex(in.wobj_arm);
+        const CellArm& c2 = cell_->arm(a2);
+        const Isometry3 X_WT2 =
+            c2.X_WB * ArmForward(p_.station.robots[c2.robot], c2.chain, data_.ReadArm(a2).q) *
+            p_.station.FindTool(in.wobj_tool)->X_ET;
+        X_WT = X_WT2 * p_.station.NominalFramePose(in.wobj_frame).inverse() * X_WT;
+      }
+      data_.MoveL(a, X_WT, p_.station.FindTool(in.tool)->X_ET, in.speed, in.rot_speed);
       break;
+    }
     case Instruction::Kind::kGrip:
       data_.SetGraspOffset(a, in.grasp_offset);
       data_.Grip(a, in.part);

@@ -22,14 +22,15 @@ Isometry3 FrameInRobotBase(const StationModel& st, const std::string& arm_name,
   return st.RobotPlacement(robot).X_WB.inverse() * st.NominalFramePose(frame);
 }
 
-void CheckArm(const StationModel& st, const Element& e, const std::string& arm) {
+void CheckArm(const StationModel& st, const Element& e, const std::string& arm,
+              const std::string& field = "@arm") {
   const size_t slash = arm.find('/');
   const int r = slash == std::string::npos ? -1 : st.FindRobot(arm.substr(0, slash));
   if (r >= 0) {
     for (const ArmModel& a : st.robots[r].arms)
       if (a.name == arm.substr(slash + 1)) return;
   }
-  e.Fail("@arm", "unknown arm '" + arm + "' (expected <robot>/<arm>)");
+  e.Fail(field, "unknown arm '" + arm + "' (expected <robot>/<arm>)");
 }
 
 void CheckFrame(const StationModel& st, const Element& e, const char* attr,
@@ -39,11 +40,11 @@ void CheckFrame(const StationModel& st, const Element& e, const char* attr,
 }
 
 void CheckTool(const StationModel& st, const Element& e, const std::string& tool,
-               const std::string& arm) {
+               const std::string& arm, const std::string& field = "@tool") {
   const ToolSpec* t = st.FindTool(tool);
-  if (t == nullptr) e.Fail("@tool", "unknown station tool '" + tool + "'");
+  if (t == nullptr) e.Fail(field, "unknown station tool '" + tool + "'");
   if (t->robot + "/" + t->arm != arm)
-    e.Fail("@tool", "tool '" + tool + "' is mounted on " + t->robot + "/" + t->arm + ", not " + arm);
+    e.Fail(field, "tool '" + tool + "' is mounted on " + t->robot + "/" + t->arm + ", not " + arm);
 }
 
 }  // namespace
@@ -98,7 +99,8 @@ Project LoadProject(const std::string& path_in) {
       if (in.speed <= 0 || in.speed > 1) e.Fail("@speed", "MoveJ speed is a fraction in (0, 1]");
       in.label = "movej " + (in.target.empty() ? std::string("joints") : in.target);
     } else if (kind == "movel") {
-      e.AllowAttributes({"arm", "target", "tool", "speed", "rot_speed_deg"});
+      e.AllowAttributes({"arm", "target", "tool", "speed", "rot_speed_deg", "wobj_arm",
+                         "wobj_tool", "wobj_frame"});
       in.kind = Instruction::Kind::kMoveL;
       in.arm = e.String("arm");
       CheckArm(S, e, in.arm);
@@ -106,6 +108,16 @@ Project LoadProject(const std::string& path_in) {
       CheckFrame(S, e, "target", in.target);
       in.tool = e.String("tool");
       CheckTool(S, e, in.tool, in.arm);
+      if (e.Has("wobj_arm") || e.Has("wobj_tool") || e.Has("wobj_frame")) {
+        // A target on a work object another arm carries: all three name it.
+        in.wobj_arm = e.String("wobj_arm");
+        CheckArm(S, e, in.wobj_arm, "@wobj_arm");
+        if (in.wobj_arm == in.arm) e.Fail("@wobj_arm", "must be another arm than " + in.arm);
+        in.wobj_tool = e.String("wobj_tool");
+        CheckTool(S, e, in.wobj_tool, in.wobj_arm, "@wobj_tool");
+        in.wobj_frame = e.String("wobj_frame");
+        CheckFrame(S, e, "wobj_frame", in.wobj_frame);
+      }
       in.speed = e.Number("speed", 0.1);
       in.rot_speed = e.Number("rot_speed_deg", 60.0) * M_PI / 180.0;
       if (in.speed <= 0 || in.speed > 2.0) e.Fail("@speed", "MoveL speed must be in (0, 2] m/s");

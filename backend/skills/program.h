@@ -23,6 +23,11 @@ struct Instruction {
   std::string tool;                // station tool used as TCP for targets
   double speed = 0.1;              // MoveL [m/s]; MoveJ fraction of the joint speed limits
   double rot_speed = 1.0;          // MoveL [rad/s]
+  // MoveL with a work object carried by another arm (ABB MultiMove's coordinated work
+  // object): the target keeps its nominal pose relative to wobj_frame, where arm wobj_arm's
+  // tool wobj_tool was taught, and is put where that tool is when the move starts (from the
+  // arm's measured joints). Empty wobj_arm: a fixed target.
+  std::string wobj_arm, wobj_tool, wobj_frame;
   std::string part;                // Grip
   Isometry3 grasp_offset = Isometry3::Identity();  // Grip: extra pose of the part in its own
                                    // frame when the weld closes (gripping uncertainty)

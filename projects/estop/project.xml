@@ -41,16 +41,40 @@
       </skill>
       <release arm="yumi/left"/>
       <movel arm="yumi/left" target="case_regrasp_above" tool="gripper_left" speed="0.1"/>
-      <movel arm="yumi/left" target="retract_left" tool="gripper_left" speed="0.3"/>
     </task>
-    <task name="Insert red button in yellow case">
-      <movel arm="yumi/right" target="button_approach_above" tool="gripper_right" speed="0.3"/>
-      <movel arm="yumi/right" target="button_approach" tool="gripper_right" speed="0.1"/>
-      <skill arm="yumi/right" file="skills/peg_in_hole.xml" sensor="table_ft">
-        <bind frame="f1" to="hole_f1"/>
-        <bind tool="bottom" to="button_bottom_tool"/>
-      </skill>
-    </task>
+    <!-- while the right arm inserts the button, the left one pushes the nut into its pick
+         place from both sides (thesis Figs. 3.8-3.10); it picks it after the turn -->
+    <parallel>
+      <sequence arm="yumi/right">
+        <task name="Insert red button in yellow case">
+          <movel arm="yumi/right" target="button_approach_above" tool="gripper_right" speed="0.3"/>
+          <movel arm="yumi/right" target="button_approach" tool="gripper_right" speed="0.1"/>
+          <skill arm="yumi/right" file="skills/peg_in_hole.xml" sensor="table_ft">
+            <bind frame="f1" to="hole_f1"/>
+            <bind tool="bottom" to="button_bottom_tool"/>
+          </skill>
+        </task>
+      </sequence>
+      <sequence arm="yumi/left">
+        <task name="Pick nut: push it into place">
+          <grip arm="yumi/left"/>
+          <movej arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.5"/>
+          <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.1"/>
+          <movel arm="yumi/left" target="push_plus_end" tool="nut_tool" speed="0.02"/>
+          <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.05"/>
+          <movel arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.1"/>
+          <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.2"/>
+          <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.1"/>
+          <movel arm="yumi/left" target="push_minus_end" tool="nut_tool" speed="0.02"/>
+          <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.05"/>
+          <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.1"/>
+          <release arm="yumi/left"/>
+          <!-- back to the joints it had at retract_left (its elbow as before the pushes), from
+               where the lift and turn's approach is taught -->
+          <movej arm="yumi/left" q_deg="-36.7 -50.2 78.1 54.8 131.6 44.6 -76.2" speed="0.5"/>
+        </task>
+      </sequence>
+    </parallel>
     <!-- the right gripper takes the button by its head from the side, the left one the case
          by its far end; both lift and turn it thread up, the case lying on the flange -->
     <task name="Lift and turn yellow case and red button">
@@ -78,33 +102,25 @@
       <release arm="yumi/left"/>
       <movel arm="yumi/left" target="left_turned_back" tool="gripper_left" speed="0.1"/>
     </task>
-    <!-- the right arm holds it thread up; the left one picks a nut, pushed into its pick
-         place from both sides first (thesis Figs. 3.8-3.10) -->
+    <!-- the right arm holds it thread up; the left one picks the nut it pushed into place -->
     <task name="Pick nut">
       <!-- the wrist turned half a revolution with the case: back to the joints it had at
            retract_left before the next Cartesian moves -->
       <movej arm="yumi/left" q_deg="-36.7 -50.2 78.1 54.8 131.6 44.6 -76.2" speed="0.5"/>
-      <grip arm="yumi/left"/>
-      <movej arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.5"/>
-      <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.1"/>
-      <movel arm="yumi/left" target="push_plus_end" tool="nut_tool" speed="0.02"/>
-      <movel arm="yumi/left" target="push_plus_start" tool="nut_tool" speed="0.05"/>
-      <movel arm="yumi/left" target="push_plus_start_above" tool="nut_tool" speed="0.1"/>
-      <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.2"/>
-      <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.1"/>
-      <movel arm="yumi/left" target="push_minus_end" tool="nut_tool" speed="0.02"/>
-      <movel arm="yumi/left" target="push_minus_start" tool="nut_tool" speed="0.05"/>
-      <movel arm="yumi/left" target="push_minus_start_above" tool="nut_tool" speed="0.1"/>
-      <release arm="yumi/left"/>
-      <movel arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.1"/>
+      <movej arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.5"/>
       <movel arm="yumi/left" target="nut_pick" tool="nut_tool" speed="0.05"/>
       <grip arm="yumi/left" part="nut"/>
       <movel arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.1"/>
     </task>
     <!-- one skill puts the nut on the thread and screws it (thesis Table 3.1's two rows) -->
     <task name="Put nut on thread, screw nut">
-      <movel arm="yumi/left" target="nut_over_stem_high" tool="nut_tool" speed="0.3"/>
-      <movel arm="yumi/left" target="nut_over_stem" tool="nut_tool" speed="0.05"/>
+      <!-- over the stem where the right arm holds it now (its joints say where: the arm
+           springs back by up to a millimetre when the left one lets go of the case), not
+           where it was taught: the nut meets the thread within its capture radius -->
+      <movel arm="yumi/left" target="nut_over_stem_high" tool="nut_tool" speed="0.3"
+             wobj_arm="yumi/right" wobj_tool="gripper_right" wobj_frame="head_turned"/>
+      <movel arm="yumi/left" target="nut_over_stem" tool="nut_tool" speed="0.05"
+             wobj_arm="yumi/right" wobj_tool="gripper_right" wobj_frame="head_turned"/>
       <skill arm="yumi/left" arm2="yumi/right" file="skills/screw_nut.xml" sensor="left_est right_est">
         <bind frame="w" to="w"/>
         <bind tool="nut" to="nut_tool"/>

@@ -313,6 +313,83 @@ std::string LoadError(const std::string& from, const std::string& to) {
   return "";
 }
 
+// dual-arm-lift-yumi's station with its <program> replaced.
+std::string ProjectWithProgram(const std::string& name, const std::string& program) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fc-" + name);
+  fs::remove_all(dir);
+  fs::copy(kProjects + "dual-arm-lift-yumi", dir, fs::copy_options::recursive);
+  std::ifstream in(dir / "project.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t a = xml.find("<program>"), b = xml.find("</program>");
+  xml.replace(a, b + std::string("</program>").size() - a, program);
+  std::ofstream(dir / "project.xml") << xml;
+  return dir.string();
+}
+
+TEST(CoordinatedWorkObjectTest, TheTargetGoesWhereTheOtherArmsToolIs) {
+  // The right arm stands at above_right; the left arm's target is taught relative to the
+  // right gripper at grasp_right, 50 mm lower: it must end 50 mm above above_left.
+  const std::string wobj =
+      " wobj_arm=\"yumi/right\" wobj_tool=\"gripper_right\" wobj_frame=\"grasp_right\"";
+  const std::string program =
+      "<program><parallel>"
+      "<sequence arm=\"yumi/left\"><movej arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\" speed=\"0.5\"/></sequence>"
+      "<sequence arm=\"yumi/right\"><movej arm=\"yumi/right\" target=\"above_right\" tool=\"gripper_right\" speed=\"0.5\"/></sequence>"
+      "</parallel>"
+      "<movel arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\" speed=\"0.1\"" + wobj + "/>"
+      "<wait duration=\"0.3\"/></program>";
+  const Project p = LoadProject(ProjectWithProgram("wobj", program));
+  const auto cell = SimCell::Create(p.station);
+  const int left = cell->FindArm("yumi/left"), right = cell->FindArm("yumi/right");
+  Isometry3 X_WE_l = Isometry3::Identity(), X_WE_r = Isometry3::Identity();
+  RunOptions o;
+  o.observer = [&](SimCellData* d, const RunResult&) {
+    X_WE_l = d->TrueFlangePose(left);
+    X_WE_r = d->TrueFlangePose(right);
+  };
+  RunProject(p, cell, o);
+  const StationModel& S = p.station;
+  const Isometry3 X_WT_l = X_WE_l * S.FindTool("gripper_left")->X_ET;
+  const Isometry3 X_WT_r = X_WE_r * S.FindTool("gripper_right")->X_ET;
+  // Independently: the right tool is where its move put it (the taught above_right) ...
+  EXPECT_LT((X_WT_r.translation() - S.NominalFramePose("above_right").translation()).norm(), 1e-3);
+  // ... and the left tool holds the taught relation to it.
+  const Isometry3 X_expected = X_WT_r * S.NominalFramePose("grasp_right").inverse() *
+                               S.NominalFramePose("above_left");
+  EXPECT_LT((X_WT_l.translation() - X_expected.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(X_WT_l.linear().transpose() * X_expected.linear()).angle(), 0.01);
+  const Vector3 shift = X_WT_l.translation() - S.NominalFramePose("above_left").translation();
+  EXPECT_NEAR(shift.z(), 0.05, 1.5e-3);
+  EXPECT_NEAR(std::hypot(shift.x(), shift.y()), 0.0, 1.5e-3);
+
+  // Bad input names the field.
+  auto error = [&](const std::string& attrs) {
+    try {
+      LoadProject(ProjectWithProgram("wobj-bad",
+                                     "<program><movel arm=\"yumi/left\" target=\"above_left\" "
+                                     "tool=\"gripper_left\"" + attrs + "/></program>"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(" wobj_arm=\"yumi/left\" wobj_tool=\"gripper_left\" wobj_frame=\"grasp_right\"")
+                .find("movel/@wobj_arm: must be another arm than yumi/left"),
+            std::string::npos);
+  EXPECT_NE(error(" wobj_arm=\"yumi/right\" wobj_frame=\"grasp_right\"").find("@wobj_tool"),
+            std::string::npos);
+  EXPECT_NE(error(" wobj_arm=\"yumi/middle\" wobj_tool=\"gripper_right\" wobj_frame=\"grasp_right\"")
+                .find("@wobj_arm: unknown arm 'yumi/middle'"),
+            std::string::npos);
+  EXPECT_NE(error(" wobj_arm=\"yumi/right\" wobj_tool=\"gripper_right\" wobj_frame=\"nowhere\"")
+                .find("@wobj_frame: unknown station frame 'nowhere'"),
+            std::string::npos);
+  EXPECT_NE(error(" wobj_arm=\"yumi/right\" wobj_tool=\"gripper_left\" wobj_frame=\"grasp_right\"")
+                .find("@wobj_tool"),
+            std::string::npos);
+}
+
 TEST(RunObserverTest, SeesTheCellAfterEverySampleAndChangesNothing) {
   // RunOptions::observer (render --at, the studio's run dock): called once per logged sample
   // with the cell at that sample's time and the run so far (the samples up to this one, the
@@ -591,14 +668,29 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   std::map<std::string, std::vector<std::string>> task_arms;
   for (const StepRecord& s : r.steps)
     if (!s.task.empty() && !s.arm.empty()) task_arms[s.task].push_back(s.arm);  // a wait has none
-  ASSERT_EQ(task_arms.size(), 14u);
+  ASSERT_EQ(task_arms.size(), 15u);
   for (const std::string& a : task_arms["Pick red button"]) EXPECT_EQ(a, "yumi/right");
   for (const std::string& a : task_arms["Pick nut"]) EXPECT_EQ(a, "yumi/left");
+  for (const std::string& a : task_arms["Pick nut: push it into place"]) EXPECT_EQ(a, "yumi/left");
+  // the left arm pushes the nut into place while the right one inserts the button
+  double push_start = -1, push_end = -1, insert_start = -1, insert_end = -1;
+  for (const StepRecord& s : r.steps) {
+    if (s.task == "Pick nut: push it into place") {
+      if (push_start < 0) push_start = s.t_start;
+      push_end = s.t_end;
+    }
+    if (s.skill == "peg_in_hole") {
+      if (insert_start < 0) insert_start = s.t_start;
+      insert_end = s.t_end;
+    }
+  }
+  EXPECT_LT(push_start, insert_end);
+  EXPECT_GT(push_end, insert_start);
   EXPECT_EQ(task_arms["Put nut on thread, screw nut"].back(), "yumi/left+yumi/right");
   for (const std::string& a : task_arms["Do snapfit"]) EXPECT_EQ(a, "yumi/left");
   for (const std::string& a : task_arms["Put yellow case on top of gray box"]) EXPECT_EQ(a, "yumi/right");
-  EXPECT_GT(r.cycle_time_s, 70.0);
-  EXPECT_LT(r.cycle_time_s, 130.0);
+  EXPECT_GT(r.cycle_time_s, 55.0);
+  EXPECT_LT(r.cycle_time_s, 110.0);
 }
 
 TEST(CheckOrientationTest, TheSlideTellsWhichWayRoundTheCaseLies) {
