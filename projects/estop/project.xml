@@ -84,13 +84,13 @@
           <movel arm="yumi/right" target="button_released" tool="gripper_right" speed="0.1"/>
           <movej arm="yumi/right" target="head_side_back_high" tool="gripper_right" speed="0.4"/>
           <movel arm="yumi/right" target="head_side_back" tool="gripper_right" speed="0.1"/>
-          <movel arm="yumi/right" target="head_side" tool="gripper_right" speed="0.05"/>
+          <movel arm="yumi/right" target="head_side" tool="gripper_right" speed="0.1"/>
           <grip arm="yumi/right" part="red_button"/>
         </sequence>
         <sequence arm="yumi/left">
           <movej arm="yumi/left" target="case_side_back_high" tool="gripper_left" speed="0.4"/>
           <movel arm="yumi/left" target="case_side_back" tool="gripper_left" speed="0.1"/>
-          <movel arm="yumi/left" target="case_side" tool="gripper_left" speed="0.05"/>
+          <movel arm="yumi/left" target="case_side" tool="gripper_left" speed="0.1"/>
           <grip arm="yumi/left" part="yellow_case"/>
         </sequence>
       </parallel>
@@ -191,7 +191,7 @@
       <movel arm="yumi/right" target="final_place" tool="gripper_right" speed="0.05"/>
       <release arm="yumi/right"/>
       <wait duration="0.2"/>
-      <movel arm="yumi/right" target="final_back" tool="gripper_right" speed="0.05"/>
+      <movel arm="yumi/right" target="final_back" tool="gripper_right" speed="0.1"/>
       <movel arm="yumi/right" target="final_back_high" tool="gripper_right" speed="0.2"/>
     </task>
   </program>
