@@ -249,8 +249,12 @@ std::string RunReportHtml(const Project& project, const RunResult& run,
         if (std::find(arm_names.begin(), arm_names.end(), a) == arm_names.end()) arm_names.push_back(a);
     std::sort(arm_names.begin(), arm_names.end(), std::greater<>());  // right before left
     p.Raw("<h2>Tasks</h2>\n<table>\n");
-    std::vector<std::pair<std::string, bool>> head = {{"task", false}, {"time [s]", true},
-                                                      {"start [s]", true}, {"end [s]", true}};
+    // the project's reference times (e.g. thesis Table 3.1) beside the measured ones
+    const bool refs = !project.task_reference_s.empty();
+    std::vector<std::pair<std::string, bool>> head = {{"task", false}, {"time [s]", true}};
+    if (refs) head.push_back({"reference [s]", true});
+    head.push_back({"start [s]", true});
+    head.push_back({"end [s]", true});
     for (const std::string& a : arm_names) head.push_back({a, false});
     p.HeaderRow(head);
     p.Raw("<tbody>\n");
@@ -258,6 +262,10 @@ std::string RunReportHtml(const Project& project, const RunResult& run,
       p.Raw(t.ok ? "<tr>" : "<tr class=\"failed\">");
       p.Cell(t.name);
       p.Cell(Fixed(t.duration, 2), "n");
+      if (refs) {
+        const auto ref = project.task_reference_s.find(t.name);
+        p.Cell(ref == project.task_reference_s.end() ? "" : Fixed(ref->second, 1), "n");
+      }
       p.Cell(Fixed(t.t_start, 2), "n");
       p.Cell(Fixed(t.t_end, 2), "n");
       for (const std::string& a : arm_names)
@@ -419,6 +427,33 @@ std::string TrialsReportHtml(const Project& project, const std::vector<RunResult
         "muted");
 
   for (const HtmlImage& im : images) p.Image(im);
+
+  if (!s.tasks.empty()) {
+    // thesis Table 3.1 over the trials, beside the project's reference times
+    const bool refs = !project.task_reference_s.empty();
+    p.Raw("<h2>Tasks</h2>\n");
+    p.Element("p", "Task times over the " + std::to_string(s.successes) + " successful trials.",
+              "muted");
+    p.Raw("<table>\n");
+    std::vector<std::pair<std::string, bool>> head = {
+        {"task", false}, {"mean [s]", true}, {"min [s]", true}, {"max [s]", true}};
+    if (refs) head.push_back({"reference [s]", true});
+    p.HeaderRow(head);
+    p.Raw("<tbody>\n");
+    for (const TaskStats& t : s.tasks) {
+      p.Raw("<tr>");
+      p.Cell(t.name);
+      p.Cell(Fixed(t.mean, 2), "n");
+      p.Cell(Fixed(t.min, 2), "n");
+      p.Cell(Fixed(t.max, 2), "n");
+      if (refs) {
+        const auto ref = project.task_reference_s.find(t.name);
+        p.Cell(ref == project.task_reference_s.end() ? "" : Fixed(ref->second, 1), "n");
+      }
+      p.Raw("</tr>\n");
+    }
+    p.Raw("</tbody>\n</table>\n");
+  }
 
   p.Raw("<h2>Failures</h2>\n");
   if (s.failure_reasons.empty()) {

@@ -173,14 +173,18 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
                       {"outcome", t.outcome}});
   j["skills"] = skills;
   json tasks = json::array();
-  for (const TaskTiming& t : TaskTimings(run))
-    tasks.push_back({{"name", t.name},
-                     {"arms", t.arms},
-                     {"start_s", t.t_start},
-                     {"end_s", t.t_end},
-                     {"duration_s", t.duration},
-                     {"steps", t.steps},
-                     {"ok", t.ok}});
+  for (const TaskTiming& t : TaskTimings(run)) {
+    json e = {{"name", t.name},
+              {"arms", t.arms},
+              {"start_s", t.t_start},
+              {"end_s", t.t_end},
+              {"duration_s", t.duration},
+              {"steps", t.steps},
+              {"ok", t.ok}};
+    const auto ref = project.task_reference_s.find(t.name);
+    if (ref != project.task_reference_s.end()) e["reference_s"] = ref->second;
+    tasks.push_back(e);
+  }
   j["tasks"] = tasks;
   json arms = json::array();
   for (const ArmTiming& a : ArmTimings(run))
@@ -721,10 +725,20 @@ TrialsSummary SummarizeTrials(const std::vector<RunResult>& runs) {
   TrialsSummary s;
   s.trials = static_cast<int>(runs.size());
   std::map<std::string, FailureGroupStats> groups;
+  std::map<std::string, size_t> task_row;
   for (const RunResult& r : runs) {
     if (r.success) {
       ++s.successes;
       s.cycle_times.push_back(r.cycle_time_s);
+      for (const TaskTiming& t : TaskTimings(r)) {
+        const auto [it, added] = task_row.emplace(t.name, s.tasks.size());
+        if (added) s.tasks.push_back({t.name, 0, 0.0, t.duration, t.duration});
+        TaskStats& ts = s.tasks[it->second];
+        ++ts.runs;
+        ts.mean += (t.duration - ts.mean) / ts.runs;
+        ts.min = std::min(ts.min, t.duration);
+        ts.max = std::max(ts.max, t.duration);
+      }
     } else {
       FailureGroupStats& g = groups[FailureGroup(r.outcome)];
       if (g.count++ == 0) g.example = r.outcome;
@@ -776,6 +790,15 @@ TrialsReportFiles WriteTrialsReport(const Project& project, const std::vector<Ru
     reasons.push_back(
         {{"reason", g.reason}, {"count", g.count}, {"seeds", g.seeds}, {"example", g.example}});
   j["failure_reasons"] = reasons;
+  json tasks = json::array();
+  for (const TaskStats& t : s.tasks) {
+    json e = {{"name", t.name}, {"runs", t.runs}, {"mean_s", t.mean}, {"min_s", t.min},
+              {"max_s", t.max}};
+    const auto ref = project.task_reference_s.find(t.name);
+    if (ref != project.task_reference_s.end()) e["reference_s"] = ref->second;
+    tasks.push_back(e);
+  }
+  j["tasks"] = tasks;
   json table = json::array();
   for (const RunResult& r : runs) {
     json e = {{"seed", r.seed},

@@ -115,6 +115,13 @@ struct FailureGroupStats {
   std::string example;          // the first trial's full outcome
 };
 
+// One task row (thesis Table 3.1) over the successful trials.
+struct TaskStats {
+  std::string name;
+  int runs = 0;                                    // successful trials that had the row
+  double mean = 0.0, min = 0.0, max = 0.0;         // its duration [s]
+};
+
 // Summary of N trials: success rate, cycle-time distribution, failure reasons grouped.
 struct TrialsSummary {
   int trials = 0;
@@ -124,6 +131,7 @@ struct TrialsSummary {
   double cycle_mean = 0.0, cycle_std = 0.0, cycle_min = 0.0, cycle_max = 0.0, cycle_median = 0.0;
   std::vector<FailureGroupStats> failure_reasons;  // most frequent first, then by reason
   std::vector<double> seat_errors;          // first success criterion's error per trial [m]
+  std::vector<TaskStats> tasks;             // in the order of their first appearance
 };
 TrialsSummary SummarizeTrials(const std::vector<RunResult>& runs);
 

@@ -1,10 +1,9 @@
 #include "backend/skills/program.h"
 
-#include <functional>
-
-#include <sstream>
-
+#include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <sstream>
 
 #include "station/errors.h"
 #include "station/xml_util.h"
@@ -230,10 +229,20 @@ Project LoadProject(const std::string& path_in) {
   // <task name="..."> groups instructions into one row of the report's task table (thesis
   // Table 3.1: "Pick yellow box", "Lift and turn ..."); tasks do not nest (a <task> is no
   // child of a <task>).
-  auto task_name = [](const Element& t) {
-    t.AllowAttributes({"name"});
+  auto task_name = [&p](const Element& t) {
+    t.AllowAttributes({"name", "reference_s"});
     const std::string name = t.String("name");
     if (name.empty()) t.Fail("@name", "a task needs a name");
+    if (t.Has("reference_s")) {
+      const double ref = t.Number("reference_s");
+      if (!(ref > 0.0)) t.Fail("@reference_s", "a reference time must be > 0 s");
+      const auto [it, added] = p.task_reference_s.emplace(name, ref);
+      if (!added && it->second != ref) {
+        char given[32];
+        std::snprintf(given, sizeof given, "%g", it->second);
+        t.Fail("@reference_s", "task '" + name + "' already has reference_s " + given);
+      }
+    }
     return name;
   };
   std::function<void(const Element&, const std::string&)> top;

@@ -2,6 +2,7 @@
 // A project: station + program (native instructions and sensor skills) + success criteria.
 // project.xml format: projects/FORMAT.md.
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +59,9 @@ struct Project {
   StationModel station;
   std::vector<Instruction> program;
   std::vector<PoseCriterion> success;
+  // <task name reference_s>: a reference time per task row, e.g. thesis Table 3.1's [s];
+  // reports set the measured times beside them.
+  std::map<std::string, double> task_reference_s;
 };
 
 // Loads PROJECT (a folder holding project.xml, or the file itself). Every problem is an

@@ -11,22 +11,24 @@
   per arm.</description>
   <station file="station.xml"/>
   <program>
-    <!-- tasks: the rows of the report's task table, as thesis Table 3.1 -->
+    <!-- tasks: the rows of the report's task table, as thesis Table 3.1; reference_s is the
+         thesis' time for the row (its put-on and screwing rows together; its 4 s of picking
+         the nut include the pushes, here a row of their own while the button goes in) -->
     <parallel>
       <sequence arm="yumi/left">
-        <task name="Pick yellow case">
+        <task name="Pick yellow case" reference_s="3">
           <movej arm="yumi/left" target="case_above" tool="gripper_left" speed="0.5"/>
           <movel arm="yumi/left" target="case_grasp" tool="gripper_left" speed="0.1"/>
           <grip arm="yumi/left" part="yellow_case"/>
           <movel arm="yumi/left" target="case_above" tool="gripper_left" speed="0.15"/>
         </task>
-        <task name="Put yellow case in fixture, align">
+        <task name="Put yellow case in fixture, align" reference_s="2">
           <movel arm="yumi/left" target="case_place_above" tool="gripper_left" speed="0.3"/>
           <movel arm="yumi/left" target="case_place" tool="gripper_left" speed="0.05"/>
         </task>
       </sequence>
       <sequence arm="yumi/right">
-        <task name="Pick red button">
+        <task name="Pick red button" reference_s="3">
           <movej arm="yumi/right" target="button_above" tool="gripper_right" speed="0.5"/>
           <movel arm="yumi/right" target="button_grasp" tool="gripper_right" speed="0.1"/>
           <grip arm="yumi/right" part="red_button"/>
@@ -46,7 +48,7 @@
          place from both sides (thesis Figs. 3.8-3.10); it picks it after the turn -->
     <parallel>
       <sequence arm="yumi/right">
-        <task name="Insert red button in yellow case">
+        <task name="Insert red button in yellow case" reference_s="5">
           <movel arm="yumi/right" target="button_approach_above" tool="gripper_right" speed="0.3"/>
           <movel arm="yumi/right" target="button_approach" tool="gripper_right" speed="0.1"/>
           <skill arm="yumi/right" file="skills/peg_in_hole.xml" sensor="table_ft">
@@ -77,7 +79,7 @@
     </parallel>
     <!-- the right gripper takes the button by its head from the side, the left one the case
          by its far end; both lift and turn it thread up, the case lying on the flange -->
-    <task name="Lift and turn yellow case and red button">
+    <task name="Lift and turn yellow case and red button" reference_s="4">
       <parallel>
         <sequence arm="yumi/right">
           <release arm="yumi/right"/>
@@ -103,7 +105,7 @@
       <movel arm="yumi/left" target="left_turned_back" tool="gripper_left" speed="0.1"/>
     </task>
     <!-- the right arm holds it thread up; the left one picks the nut it pushed into place -->
-    <task name="Pick nut">
+    <task name="Pick nut" reference_s="4">
       <!-- the wrist turned half a revolution with the case: back to the joints it had at
            retract_left before the next Cartesian moves -->
       <movej arm="yumi/left" q_deg="-36.7 -50.2 78.1 54.8 131.6 44.6 -76.2" speed="0.5"/>
@@ -113,7 +115,7 @@
       <movel arm="yumi/left" target="nut_pick_above" tool="nut_tool" speed="0.1"/>
     </task>
     <!-- one skill puts the nut on the thread and screws it (thesis Table 3.1's two rows) -->
-    <task name="Put nut on thread, screw nut">
+    <task name="Put nut on thread, screw nut" reference_s="12">
       <!-- over the stem where the right arm holds it now (its joints say where: the arm
            springs back by up to a millimetre when the left one lets go of the case), not
            where it was taught: the nut meets the thread within its capture radius -->
@@ -132,16 +134,16 @@
          the fixture (thesis 3.3: the storage step and the gray box's steps overlap) -->
     <parallel>
       <sequence arm="yumi/left">
-        <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.2"/>
+        <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.4"/>
         <!-- the bottom box with the switch (thesis 3.3's snapfit subassembly) on the same sensor -->
-        <task name="Pick gray box">
+        <task name="Pick gray box" reference_s="2">
           <movej arm="yumi/left" target="box_above" tool="gripper_left" speed="0.5"/>
           <movel arm="yumi/left" target="box_grasp" tool="gripper_left" speed="0.1"/>
           <grip arm="yumi/left" part="gray_box"/>
           <movel arm="yumi/left" target="box_above" tool="gripper_left" speed="0.15"/>
         </task>
-        <task name="Put gray box in fixture">
-          <movel arm="yumi/left" target="box_start_above" tool="gripper_left" speed="0.3"/>
+        <task name="Put gray box in fixture" reference_s="2">
+          <movel arm="yumi/left" target="box_start_above" tool="gripper_left" speed="0.5"/>
           <movel arm="yumi/left" target="box_start" tool="gripper_left" speed="0.1"/>
           <skill arm="yumi/left" file="skills/box_in_fixture.xml" sensor="table_ft">
             <bind frame="f1" to="pocket_corner"/>
@@ -150,14 +152,14 @@
           <release arm="yumi/left"/>
           <movel arm="yumi/left" target="box_retract" tool="gripper_left" speed="0.1"/>
         </task>
-        <task name="Pick switch">
+        <task name="Pick switch" reference_s="2">
           <movej arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.5"/>
           <movel arm="yumi/left" target="switch_grasp" tool="gripper_left" speed="0.1"/>
           <grip arm="yumi/left" part="switch"/>
           <movel arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.15"/>
         </task>
-        <task name="Do snapfit">
-          <movel arm="yumi/left" target="switch_approach_above" tool="gripper_left" speed="0.3"/>
+        <task name="Do snapfit" reference_s="4">
+          <movel arm="yumi/left" target="switch_approach_above" tool="gripper_left" speed="0.5"/>
           <movel arm="yumi/left" target="switch_approach" tool="gripper_left" speed="0.1"/>
           <skill arm="yumi/left" file="skills/snapfit.xml" sensor="table_ft">
             <bind frame="f1" to="slot_f1"/>
@@ -168,7 +170,7 @@
         </task>
       </sequence>
       <sequence arm="yumi/right">
-        <task name="Put in intermediate storage">
+        <task name="Put in intermediate storage" reference_s="4">
           <wait duration="0.3"/>
           <movel arm="yumi/right" target="head_turn_half" tool="gripper_right" speed="0.1" rot_speed_deg="90"/>
           <movel arm="yumi/right" target="head_lifted" tool="gripper_right" speed="0.1" rot_speed_deg="90"/>
@@ -178,7 +180,7 @@
           <movel arm="yumi/right" target="storage_back" tool="gripper_right" speed="0.1"/>
           <movel arm="yumi/right" target="retract_right" tool="gripper_right" speed="0.3"/>
         </task>
-        <task name="Pick from intermediate storage">
+        <task name="Pick from intermediate storage" reference_s="2">
           <movel arm="yumi/right" target="storage_back" tool="gripper_right" speed="0.2"/>
           <movel arm="yumi/right" target="storage_place" tool="gripper_right" speed="0.05"/>
           <grip arm="yumi/right" part="red_button"/>
@@ -186,7 +188,7 @@
         </task>
       </sequence>
     </parallel>
-    <task name="Put yellow case on top of gray box">
+    <task name="Put yellow case on top of gray box" reference_s="3">
       <movel arm="yumi/right" target="final_above" tool="gripper_right" speed="0.3"/>
       <movel arm="yumi/right" target="final_place" tool="gripper_right" speed="0.05"/>
       <release arm="yumi/right"/>
@@ -198,7 +200,7 @@
   <success>
     <pose part_frame="button_bottom" target_frame="case_hole_bottom" tolerance="0.0007"/>
     <pose part_frame="nut_bottom" target_frame="nut_seat" tolerance="0.0005"/>
-    <pose part_frame="switch_centre" target_frame="slot_seat" tolerance="0.001"/>
+    <pose part_frame="switch_centre" target_frame="slot_centre" tolerance="0.0008"/>
     <!-- the case where it stands on all four of the box's pads: the box has 3 mm of play in
          its pocket after the snapfit and the case is put down by position -->
     <pose part_frame="case_centre" target_frame="case_on_box" tolerance="0.006"/>

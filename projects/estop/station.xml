@@ -252,6 +252,10 @@
   <frame name="box_retract" attached_to="box_start" xyz="0 0 -0.06" rpy_deg="0 0 0"/>
   <frame name="slot_f1" attached_to="pocket_corner" xyz="-0.021 0.0195 0.03" rpy_deg="0 0 0"/>
   <frame name="slot_seat" attached_to="gray_box" xyz="0 0.0005 0.024" rpy_deg="0 0 0"/>
+  <!-- the switch seated in the middle of its slot: the slot is 31 x 10.8 mm, the switch 30 x
+       10, so a seated switch lies anywhere within 0.5 mm (y) and 0.4 mm (x) of this, 0.64 mm
+       at most (the snapfit pushes it to the far end, the let-go and leave can slide it back) -->
+  <frame name="slot_centre" attached_to="gray_box" xyz="0 0 0.024" rpy_deg="0 0 0"/>
   <frame name="switch_grasp" attached_to="switch" xyz="0 0 0.0275" rpy_deg="180 0 0"/>
   <frame name="switch_above" attached_to="switch_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
   <frame name="switch_approach" attached_to="pocket_corner" xyz="-0.0195 0.00971682679701 0.0751045041624" rpy_deg="165 0 0"/>

@@ -390,6 +390,30 @@ TEST(CoordinatedWorkObjectTest, TheTargetGoesWhereTheOtherArmsToolIs) {
             std::string::npos);
 }
 
+TEST(TaskReferenceTest, OneReferencePerTaskNameAndPositive) {
+  const std::string move =
+      "<movej arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\" speed=\"0.5\"/>";
+  const Project ok = LoadProject(ProjectWithProgram(
+      "refs-ok", "<program><task name=\"Pick\" reference_s=\"3\">" + move +
+                     "</task><task name=\"Pick\">" + move + "</task></program>"));
+  EXPECT_EQ(ok.task_reference_s.at("Pick"), 3.0);
+  auto error = [&](const std::string& program) {
+    try {
+      LoadProject(ProjectWithProgram("refs-bad", program));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("<program><task name=\"Pick\" reference_s=\"3\">" + move +
+                  "</task><task name=\"Pick\" reference_s=\"4\">" + move + "</task></program>")
+                .find("task[Pick]/@reference_s: task 'Pick' already has reference_s 3"),
+            std::string::npos);
+  EXPECT_NE(error("<program><task name=\"Pick\" reference_s=\"0\">" + move + "</task></program>")
+                .find("@reference_s: a reference time must be > 0 s"),
+            std::string::npos);
+}
+
 TEST(RunObserverTest, SeesTheCellAfterEverySampleAndChangesNothing) {
   // RunOptions::observer (render --at, the studio's run dock): called once per logged sample
   // with the cell at that sample's time and the run so far (the samples up to this one, the

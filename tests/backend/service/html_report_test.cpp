@@ -289,6 +289,37 @@ TEST(RunReportHtml, WellFormedSelfContainedAndEscaped) {
   }
 }
 
+TEST(RunReportHtml, TaskTableShowsTheProjectsReferenceTimes) {
+  // Two task rows, one with a reference time (thesis Table 3.1's): the column appears, the
+  // row without one leaves it empty; report.json carries it as reference_s.
+  Project p = EvilProject();
+  p.task_reference_s["Pick box"] = 3.0;
+  RunResult r = EvilRun(true);
+  r.steps[0].task = "Pick box";
+  r.steps[1].task = "Insert";
+  const std::string dir = TempDir("refs");
+  const ReportFiles f = WriteRunReport(p, r, dir);
+  const std::string html = ReadText(f.html);
+  std::set<std::string> tags;
+  EXPECT_EQ(CheckWellFormed(html, &tags), "");
+  EXPECT_NE(html.find("reference [s]"), std::string::npos);
+  // the measured 1.00 s, then the reference 3.0, in the Pick box row
+  const size_t row = html.find(">Pick box<");
+  ASSERT_NE(row, std::string::npos);
+  const std::string pick = html.substr(row, html.find("</tr>", row) - row);
+  EXPECT_NE(pick.find(">1.00<"), std::string::npos) << pick;
+  EXPECT_NE(pick.find(">3.0<"), std::string::npos) << pick;
+  const size_t row2 = html.find(">Insert<");
+  ASSERT_NE(row2, std::string::npos);
+  const std::string insert = html.substr(row2, html.find("</tr>", row2) - row2);
+  EXPECT_EQ(insert.find(">3.0<"), std::string::npos) << insert;
+  const std::string json = ReadText(f.json);
+  EXPECT_NE(json.find("\"reference_s\": 3.0"), std::string::npos);
+  // without references there is no such column
+  const std::string plain = ReadText(WriteRunReport(EvilProject(), r, TempDir("norefs")).html);
+  EXPECT_EQ(plain.find("reference [s]"), std::string::npos);
+}
+
 TEST(RunReportHtml, MissingImageNamesThePath) {
   try {
     RunReportHtml(EvilProject(), EvilRun(true), {{"x", "/nonexistent-fc/forces.png"}});
@@ -334,6 +365,49 @@ TEST(TrialsReportHtml, GroupsFailuresAndListsEveryTrial) {
   for (size_t at = html.find("<tr", table); at != std::string::npos; at = html.find("<tr", at + 1))
     ++rows;
   EXPECT_EQ(rows, runs.size() + 1);  // + the header row
+}
+
+TEST(TrialsReportHtml, TaskTimesOverTheSuccessfulTrialsBesideTheReference) {
+  // Seeds 1..4; the even ones fail. Task "Pick" takes 1.0 + 0.5 seed s: the successes 1.5 and
+  // 2.5 s (mean 2.0), the failures' 2.0 and 3.0 s do not count.
+  std::vector<RunResult> runs;
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    RunResult r;
+    r.seed = seed;
+    r.success = seed % 2 == 1;
+    r.outcome = r.success ? "succeeded" : "failed: x";
+    StepRecord a;
+    a.name = "movel a";
+    a.kind = "native";
+    a.arm = "yumi/left";
+    a.task = "Pick";
+    a.t_start = 0.5;
+    a.t_end = 1.5 + 0.5 * seed;
+    r.steps = {a};
+    r.cycle_time_s = a.t_end;
+    runs.push_back(r);
+  }
+  const TrialsSummary s = SummarizeTrials(runs);
+  ASSERT_EQ(s.tasks.size(), 1u);
+  EXPECT_EQ(s.tasks[0].runs, 2);
+  EXPECT_DOUBLE_EQ(s.tasks[0].mean, 2.0);
+  EXPECT_DOUBLE_EQ(s.tasks[0].min, 1.5);
+  EXPECT_DOUBLE_EQ(s.tasks[0].max, 2.5);
+  Project p = EvilProject();
+  p.task_reference_s["Pick"] = 3.0;
+  const std::string dir = TempDir("trial-tasks");
+  const TrialsReportFiles f = WriteTrialsReport(p, runs, s, dir);
+  const std::string html = ReadText(f.html);
+  std::set<std::string> tags;
+  EXPECT_EQ(CheckWellFormed(html, &tags), "");
+  const size_t row = html.find(">Pick<");
+  ASSERT_NE(row, std::string::npos);
+  const std::string pick = html.substr(row, html.find("</tr>", row) - row);
+  for (const char* cell : {">2.00<", ">1.50<", ">2.50<", ">3.0<"})
+    EXPECT_NE(pick.find(cell), std::string::npos) << cell << " in " << pick;
+  const std::string json = ReadText(f.json);
+  EXPECT_NE(json.find("\"mean_s\": 2.0"), std::string::npos);
+  EXPECT_NE(json.find("\"reference_s\": 3.0"), std::string::npos);
 }
 
 }  // namespace
