@@ -134,7 +134,7 @@
          the fixture (thesis 3.3: the storage step and the gray box's steps overlap) -->
     <parallel>
       <sequence arm="yumi/left">
-        <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.4"/>
+        <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.2"/>
         <!-- the bottom box with the switch (thesis 3.3's snapfit subassembly) on the same sensor -->
         <task name="Pick gray box" reference_s="2">
           <movej arm="yumi/left" target="box_above" tool="gripper_left" speed="0.5"/>
@@ -143,7 +143,7 @@
           <movel arm="yumi/left" target="box_above" tool="gripper_left" speed="0.15"/>
         </task>
         <task name="Put gray box in fixture" reference_s="2">
-          <movel arm="yumi/left" target="box_start_above" tool="gripper_left" speed="0.5"/>
+          <movel arm="yumi/left" target="box_start_above" tool="gripper_left" speed="0.3"/>
           <movel arm="yumi/left" target="box_start" tool="gripper_left" speed="0.1"/>
           <skill arm="yumi/left" file="skills/box_in_fixture.xml" sensor="table_ft">
             <bind frame="f1" to="pocket_corner"/>
@@ -159,7 +159,7 @@
           <movel arm="yumi/left" target="switch_above" tool="gripper_left" speed="0.15"/>
         </task>
         <task name="Do snapfit" reference_s="4">
-          <movel arm="yumi/left" target="switch_approach_above" tool="gripper_left" speed="0.5"/>
+          <movel arm="yumi/left" target="switch_approach_above" tool="gripper_left" speed="0.3"/>
           <movel arm="yumi/left" target="switch_approach" tool="gripper_left" speed="0.1"/>
           <skill arm="yumi/left" file="skills/snapfit.xml" sensor="table_ft">
             <bind frame="f1" to="slot_f1"/>

@@ -88,7 +88,7 @@
     <transition to="leave"><gripped arm="arm" holding="false"/></transition>
   </state>
   <state id="leave" frame="f1" tool="tip" timeout="2">
-    <velocity dir="z" value="80" unit="mm/s"/>
+    <velocity dir="z" value="30" unit="mm/s"/>
     <transition to="done"><travel dir="z" ge="25" unit="mm"/></transition>
   </state>
 </skill>
