@@ -6,7 +6,9 @@
 //     <robot name=.. xyz quat_wxyz/>               X_WB: robot base in the world
 //     <tool name=.. arm=.. xyz quat_wxyz/>          X_ET: TCP on the flange
 //     <sensor name=.. mount=.. xyz quat_wxyz/>      sensor frame in the world (nominal)
-//     <movej|movel n line arm target tool speed [rot_speed_deg]>   native controller
+//     <movej|movel n line arm target tool speed [rot_speed_deg]   native controller
+//                  [wobj_arm wobj_tool wobj_frame]>  movel on a work object another arm
+//                  carries: the poses below are nominal, the run moves them with that arm
 //       <pose of="tcp" in="world|base" xyz quat_wxyz/>   the target: the TCP goes there
 //       <pose of="flange" in="base" xyz quat_wxyz/>      what the arm's IK solves for
 //     <movej n line arm q_deg speed/>  <grip n line arm [part] [offset_xyz offset_quat_wxyz]/>

@@ -37,7 +37,7 @@ namespace fc {
 // robust: no cancellation of large sums, exact for repeated values).
 struct SearchStatistics {
   int count = 0;       // executions recorded
-  double mean = 0.0;   // mean contact distance [m]
+  double mean = 0.0;   // mean contact distance [m] (rotational searches: rad throughout)
   double m2 = 0.0;     // sum of squared deviations from the mean [m^2]
   double min = 0.0;    // smallest and largest contact distance seen [m] (valid if count > 0)
   double max = 0.0;
@@ -66,7 +66,7 @@ struct SearchScheduleParams {
 class SearchSchedule {
  public:
   // Nominal speed everywhere (nothing learned yet). nominal_speed != 0; its sign is the
-  // search direction's and every returned speed carries it [m/s].
+  // search direction's and every returned speed carries it [m/s] (rotational: [rad/s]).
   explicit SearchSchedule(double nominal_speed);
   SearchSchedule(double nominal_speed, const SearchStatistics& stats,
                  const SearchScheduleParams& params,

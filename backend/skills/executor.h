@@ -94,8 +94,8 @@ struct RunResult {
   std::vector<std::pair<std::string, Isometry3>> final_part_poses;    // truth at the end
   std::vector<std::pair<std::string, ThreadTruth>> final_threads;     // truth at the end
   std::vector<GraspEstimateSample> grasp_estimates;   // states with estimate_grasp
-  // Learned searches used in this run: key "skill/state", the distance to the contact [m],
-  // and whether the fast schedule was active.
+  // Learned searches used in this run: key "skill/state", the distance to the contact [m]
+  // (rad for a guarded turn), and whether the fast schedule was active.
   struct LearnedSearch {
     std::string key;
     double distance = 0.0;

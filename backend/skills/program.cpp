@@ -229,7 +229,8 @@ Project LoadProject(const std::string& path_in) {
   // <task name="..."> groups instructions into one row of the report's task table (thesis
   // Table 3.1: "Pick yellow box", "Lift and turn ..."); tasks do not nest (a <task> is no
   // child of a <task>).
-  auto task_name = [&p](const Element& t) {
+  std::map<std::string, int> reference_line;  // where a task's reference_s was first given
+  auto task_name = [&p, &reference_line](const Element& t) {
     t.AllowAttributes({"name", "reference_s"});
     const std::string name = t.String("name");
     if (name.empty()) t.Fail("@name", "a task needs a name");
@@ -237,10 +238,12 @@ Project LoadProject(const std::string& path_in) {
       const double ref = t.Number("reference_s");
       if (!(ref > 0.0)) t.Fail("@reference_s", "a reference time must be > 0 s");
       const auto [it, added] = p.task_reference_s.emplace(name, ref);
+      if (added) reference_line[name] = t.line();
       if (!added && it->second != ref) {
         char given[32];
         std::snprintf(given, sizeof given, "%g", it->second);
-        t.Fail("@reference_s", "task '" + name + "' already has reference_s " + given);
+        t.Fail("@reference_s", "task '" + name + "' already has reference_s " + given +
+                                   " (line " + std::to_string(reference_line[name]) + ")");
       }
     }
     return name;

@@ -407,7 +407,7 @@ TEST(TaskReferenceTest, OneReferencePerTaskNameAndPositive) {
   };
   EXPECT_NE(error("<program><task name=\"Pick\" reference_s=\"3\">" + move +
                   "</task><task name=\"Pick\" reference_s=\"4\">" + move + "</task></program>")
-                .find("task[Pick]/@reference_s: task 'Pick' already has reference_s 3"),
+                .find("task[Pick]/@reference_s: task 'Pick' already has reference_s 3 (line "),
             std::string::npos);
   EXPECT_NE(error("<program><task name=\"Pick\" reference_s=\"0\">" + move + "</task></program>")
                 .find("@reference_s: a reference time must be > 0 s"),

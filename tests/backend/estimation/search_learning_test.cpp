@@ -116,9 +116,9 @@ TEST(SearchSchedule, NominalUntilEnoughExecutionsThenSwitchesAtTheComputedDistan
 // A turn until a contact (the snapfit's rotation onto the lips): the same rule in radians,
 // with the rotational deceleration and margin. Contacts at 14 +- 0.3 degrees, 10 deg/s.
 TEST(SearchSchedule, RotationalSearchUsesTheRotationalDecelerationAndMargin) {
-  SearchScheduleParams p;
-  p.rot_deceleration = 2.0;
-  p.rot_min_margin = 0.035;
+  SearchScheduleParams p;  // not the defaults, so that the schedule must read them
+  p.rot_deceleration = 3.0;
+  p.rot_min_margin = 0.05;
   SearchLearning learning(p);
   const double deg = M_PI / 180.0, w = 10 * deg;
   std::vector<double> x;
@@ -133,15 +133,16 @@ TEST(SearchSchedule, RotationalSearchUsesTheRotationalDecelerationAndMargin) {
   as_rot.min_margin = p.rot_min_margin;
   const double d_switch = ExpectedSwitch(x, w, as_rot);
   EXPECT_NEAR(s.switch_distance(), d_switch, 1e-15);
-  // (40^2 - 10^2) (deg/s)^2 / (2 * 2 rad/s^2) = 6.5 deg to brake, 2 deg of margin, the
-  // nearest contact 13.7 - 3 sigma: the fast phase ends near 4.6 degrees.
-  EXPECT_GT(d_switch, 3.0 * deg);
-  EXPECT_LT(d_switch, 6.0 * deg);
+  // (40^2 - 10^2) (deg/s)^2 / (2 * 3 rad/s^2) = 4.4 deg to brake, 2.9 deg of margin, the
+  // nearest contact at mean - 3 sigma = 13.2 deg: the fast phase ends near 6 degrees.
+  EXPECT_GT(d_switch, 5.0 * deg);
+  EXPECT_LT(d_switch, 7.0 * deg);
   EXPECT_EQ(s.SearchSpeedAt(d_switch - 1e-9), 4.0 * w);
   EXPECT_EQ(s.SearchSpeedAt(d_switch + 1e-9), w);
-  // The translational margins would leave (almost) no room to slow down over 14 degrees.
+  // Read with the translational numbers (0.5 "rad/s^2"), 14 degrees leave no room to slow
+  // down: no fast phase at all.
   const SearchSchedule as_translation = learning.Schedule("snapfit/rotate", w);
-  EXPECT_NE(as_translation.switch_distance(), s.switch_distance());
+  EXPECT_EQ(as_translation.switch_distance(), -std::numeric_limits<double>::infinity());
 }
 
 TEST(SearchSchedule, NoFastPhaseWhenTheContactIsTooClose) {
