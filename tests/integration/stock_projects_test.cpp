@@ -327,20 +327,31 @@ std::string ProjectWithProgram(const std::string& name, const std::string& progr
   return dir.string();
 }
 
-TEST(CoordinatedWorkObjectTest, TheTargetGoesWhereTheOtherArmsToolIs) {
-  // The right arm stands at above_right; the left arm's target is taught relative to the
-  // right gripper at grasp_right, 50 mm lower: it must end 50 mm above above_left.
-  const std::string wobj =
-      " wobj_arm=\"yumi/right\" wobj_tool=\"gripper_right\" wobj_frame=\"grasp_right\"";
+// Runs the right arm to above_right and then the left one to above_left on the work object
+// the right gripper carries, taught at wobj_frame; the TCPs at the end (simulator truth).
+struct WobjRun {
+  Project project;
+  Isometry3 X_WT_l, X_WT_r;
+};
+WobjRun RunOnRightGripper(const std::string& name, const std::string& wobj_frame,
+                          const std::string& extra_frame = "") {
   const std::string program =
       "<program><parallel>"
       "<sequence arm=\"yumi/left\"><movej arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\" speed=\"0.5\"/></sequence>"
       "<sequence arm=\"yumi/right\"><movej arm=\"yumi/right\" target=\"above_right\" tool=\"gripper_right\" speed=\"0.5\"/></sequence>"
       "</parallel>"
-      "<movel arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\" speed=\"0.1\"" + wobj + "/>"
+      "<movel arm=\"yumi/left\" target=\"above_left\" tool=\"gripper_left\" speed=\"0.1\""
+      " wobj_arm=\"yumi/right\" wobj_tool=\"gripper_right\" wobj_frame=\"" + wobj_frame + "\"/>"
       "<wait duration=\"0.3\"/></program>";
-  const Project p = LoadProject(ProjectWithProgram("wobj", program));
-  const auto cell = SimCell::Create(p.station);
+  const std::string dir = ProjectWithProgram(name, program);
+  if (!extra_frame.empty()) {
+    std::ifstream in(dir + "/station.xml");
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    xml.insert(xml.find("</station>"), extra_frame + "\n");
+    std::ofstream(dir + "/station.xml") << xml;
+  }
+  WobjRun w{LoadProject(dir), Isometry3::Identity(), Isometry3::Identity()};
+  const auto cell = SimCell::Create(w.project.station);
   const int left = cell->FindArm("yumi/left"), right = cell->FindArm("yumi/right");
   Isometry3 X_WE_l = Isometry3::Identity(), X_WE_r = Isometry3::Identity();
   RunOptions o;
@@ -348,20 +359,44 @@ TEST(CoordinatedWorkObjectTest, TheTargetGoesWhereTheOtherArmsToolIs) {
     X_WE_l = d->TrueFlangePose(left);
     X_WE_r = d->TrueFlangePose(right);
   };
-  RunProject(p, cell, o);
-  const StationModel& S = p.station;
-  const Isometry3 X_WT_l = X_WE_l * S.FindTool("gripper_left")->X_ET;
-  const Isometry3 X_WT_r = X_WE_r * S.FindTool("gripper_right")->X_ET;
+  RunProject(w.project, cell, o);
+  w.X_WT_l = X_WE_l * w.project.station.FindTool("gripper_left")->X_ET;
+  w.X_WT_r = X_WE_r * w.project.station.FindTool("gripper_right")->X_ET;
+  return w;
+}
+
+double AngleBetween(const Isometry3& a, const Isometry3& b) {
+  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+TEST(CoordinatedWorkObjectTest, TheTargetGoesWhereTheOtherArmsToolIs) {
+  // The right arm stands at above_right; the left arm's target is taught relative to the
+  // right gripper at grasp_right, 50 mm lower: it must end 50 mm above above_left.
+  const WobjRun w = RunOnRightGripper("wobj", "grasp_right");
+  const StationModel& S = w.project.station;
   // Independently: the right tool is where its move put it (the taught above_right) ...
-  EXPECT_LT((X_WT_r.translation() - S.NominalFramePose("above_right").translation()).norm(), 1e-3);
+  EXPECT_LT((w.X_WT_r.translation() - S.NominalFramePose("above_right").translation()).norm(), 1e-3);
   // ... and the left tool holds the taught relation to it.
-  const Isometry3 X_expected = X_WT_r * S.NominalFramePose("grasp_right").inverse() *
+  const Isometry3 X_expected = w.X_WT_r * S.NominalFramePose("grasp_right").inverse() *
                                S.NominalFramePose("above_left");
-  EXPECT_LT((X_WT_l.translation() - X_expected.translation()).norm(), 1e-3);
-  EXPECT_LT(Eigen::AngleAxisd(X_WT_l.linear().transpose() * X_expected.linear()).angle(), 0.01);
-  const Vector3 shift = X_WT_l.translation() - S.NominalFramePose("above_left").translation();
+  EXPECT_LT((w.X_WT_l.translation() - X_expected.translation()).norm(), 1e-3);
+  EXPECT_LT(AngleBetween(w.X_WT_l, X_expected), 0.01);
+  const Vector3 shift = w.X_WT_l.translation() - S.NominalFramePose("above_left").translation();
   EXPECT_NEAR(shift.z(), 0.05, 1.5e-3);
   EXPECT_NEAR(std::hypot(shift.x(), shift.y()), 0.0, 1.5e-3);
+
+  // Taught with the gripper turned 15 degrees about its axis from where it stands: the
+  // target turns -15 degrees about the right TCP's axis, 110 mm away, and moves with it.
+  const WobjRun t = RunOnRightGripper(
+      "wobj-turned", "taught_turned",
+      "<frame name=\"taught_turned\" attached_to=\"above_right\" xyz=\"0 0 0\" rpy_deg=\"0 0 15\"/>");
+  const StationModel& T = t.project.station;
+  const Isometry3 X_turned = t.X_WT_r * T.NominalFramePose("taught_turned").inverse() *
+                             T.NominalFramePose("above_left");
+  EXPECT_LT((t.X_WT_l.translation() - X_turned.translation()).norm(), 1e-3);
+  EXPECT_LT(AngleBetween(t.X_WT_l, X_turned), 0.01);
+  EXPECT_NEAR(AngleBetween(t.X_WT_l, T.NominalFramePose("above_left")), 15.0 * M_PI / 180.0, 0.01);
+  EXPECT_GT((t.X_WT_l.translation() - T.NominalFramePose("above_left").translation()).norm(), 0.02);
 
   // Bad input names the field.
   auto error = [&](const std::string& attrs) {
