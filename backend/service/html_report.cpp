@@ -263,8 +263,8 @@ std::string RunReportHtml(const Project& project, const RunResult& run,
       p.Cell(t.name);
       p.Cell(Fixed(t.duration, 2), "n");
       if (refs) {
-        const auto ref = project.task_reference_s.find(t.name);
-        p.Cell(ref == project.task_reference_s.end() ? "" : Fixed(ref->second, 1), "n");
+        const auto ref = TaskReference(project, t.name);
+        p.Cell(ref ? Fixed(*ref, 1) : "", "n");
       }
       p.Cell(Fixed(t.t_start, 2), "n");
       p.Cell(Fixed(t.t_end, 2), "n");
@@ -447,8 +447,8 @@ std::string TrialsReportHtml(const Project& project, const std::vector<RunResult
       p.Cell(Fixed(t.min, 2), "n");
       p.Cell(Fixed(t.max, 2), "n");
       if (refs) {
-        const auto ref = project.task_reference_s.find(t.name);
-        p.Cell(ref == project.task_reference_s.end() ? "" : Fixed(ref->second, 1), "n");
+        const auto ref = TaskReference(project, t.name);
+        p.Cell(ref ? Fixed(*ref, 1) : "", "n");
       }
       p.Raw("</tr>\n");
     }

@@ -181,8 +181,7 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
               {"duration_s", t.duration},
               {"steps", t.steps},
               {"ok", t.ok}};
-    const auto ref = project.task_reference_s.find(t.name);
-    if (ref != project.task_reference_s.end()) e["reference_s"] = ref->second;
+    if (const auto ref = TaskReference(project, t.name)) e["reference_s"] = *ref;
     tasks.push_back(e);
   }
   j["tasks"] = tasks;
@@ -447,6 +446,12 @@ std::vector<SkillTiming> TimingRows(const RunResult& run,
 std::vector<SkillTiming> SkillTimings(const RunResult& run) {
   std::vector<std::vector<size_t>> members;
   return TimingRows(run, &members);
+}
+
+std::optional<double> TaskReference(const Project& project, const std::string& task) {
+  const auto it = project.task_reference_s.find(task);
+  if (it == project.task_reference_s.end()) return std::nullopt;
+  return it->second;
 }
 
 std::vector<TaskTiming> TaskTimings(const RunResult& run) {
@@ -794,8 +799,7 @@ TrialsReportFiles WriteTrialsReport(const Project& project, const std::vector<Ru
   for (const TaskStats& t : s.tasks) {
     json e = {{"name", t.name}, {"runs", t.runs}, {"mean_s", t.mean}, {"min_s", t.min},
               {"max_s", t.max}};
-    const auto ref = project.task_reference_s.find(t.name);
-    if (ref != project.task_reference_s.end()) e["reference_s"] = ref->second;
+    if (const auto ref = TaskReference(project, t.name)) e["reference_s"] = *ref;
     tasks.push_back(e);
   }
   j["tasks"] = tasks;

@@ -6,6 +6,7 @@
 // report.html). Every file is written to "<name>.tmp" and renamed.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,8 @@ struct TaskTiming {
 };
 // The task rows in order of their first step; empty when the program has no <task>.
 std::vector<TaskTiming> TaskTimings(const RunResult& run);
+// The project's reference time for a task row (<task reference_s>), if it gives one [s].
+std::optional<double> TaskReference(const Project& project, const std::string& task);
 
 // What one arm did: from its first step's start to its last step's end.
 struct ArmTiming {

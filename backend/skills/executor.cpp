@@ -108,6 +108,12 @@ class Run {
   int SensorArm(int sensor) const {
     return IsEstimated(sensor) ? estimators_[sensor - num_ft()].arm : sensor_arm_[sensor];
   }
+  // The flange pose X_WE the robot controller knows: forward kinematics of the measured joints
+  // (never the truth).
+  Isometry3 MeasuredFlangePose(int arm) const {
+    const CellArm& a = cell_->arm(arm);
+    return a.X_WB * ArmForward(p_.station.robots[a.robot], a.chain, data_.ReadArm(arm).q);
+  }
   // The controller's idea of a sensor's pose: a table sensor's from the station, a wrist
   // sensor's (or an estimator's frame) from its arm's measured joints (never the truth).
   Isometry3 SensorPose(int sensor) const {
@@ -116,8 +122,7 @@ class Run {
     const Isometry3& X_MS = IsEstimated(sensor)
                                 ? p_.station.spec.force_estimators[sensor - num_ft()].X_MS
                                 : p_.station.spec.sensors[sensor].X_MS;
-    const CellArm& a = cell_->arm(arm);
-    return a.X_WB * ArmForward(p_.station.robots[a.robot], a.chain, data_.ReadArm(arm).q) * X_MS;
+    return MeasuredFlangePose(arm) * X_MS;
   }
   // Each sample: the estimators see the arms' measured joints and motor torques.
   void UpdateEstimators();
@@ -673,11 +678,8 @@ void Run::StartNative(const Instruction& in, const std::string& field_prefix) {
       if (!in.wobj_arm.empty()) {
         // The work object rides on the other arm's tool: where its measured joints put it now
         // (what the robot controller knows; never the simulator's truth).
-        const int a2 = ArmIndex(in.wobj_arm);
-        const CellArm& c2 = cell_->arm(a2);
         const Isometry3 X_WT2 =
-            c2.X_WB * ArmForward(p_.station.robots[c2.robot], c2.chain, data_.ReadArm(a2).q) *
-            p_.station.FindTool(in.wobj_tool)->X_ET;
+            MeasuredFlangePose(ArmIndex(in.wobj_arm)) * p_.station.FindTool(in.wobj_tool)->X_ET;
         X_WT = X_WT2 * p_.station.NominalFramePose(in.wobj_frame).inverse() * X_WT;
       }
       data_.MoveL(a, X_WT, p_.station.FindTool(in.tool)->X_ET, in.speed, in.rot_speed);
