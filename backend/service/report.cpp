@@ -124,6 +124,7 @@ ReportFiles WriteRunReport(const Project& project, const RunResult& run, const s
   j["cycle_time_s"] = run.cycle_time_s;
   j["peak_contact_force_N"] = run.peak_contact_force;
   j["peak_true_contact_force_N"] = run.peak_true_contact_force;
+  j["phantom_box_contacts_dropped"] = run.phantom_contacts_dropped;
   if (!run.grasp_estimates.empty()) {
     json segs = json::array();
     for (const GraspEstimateSegment& g : GraspEstimateSegments(run))

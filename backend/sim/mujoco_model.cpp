@@ -4,6 +4,7 @@
 #include <mutex>
 #include <string>
 
+#include "backend/sim/box_box_guard.h"
 #include "station/errors.h"
 
 namespace fc {
@@ -23,6 +24,7 @@ MjModelPtr LoadMjcfFromString(const std::string& xml,
                               const std::map<std::string, std::string>& extra_files) {
   static std::once_flag once;
   std::call_once(once, [] { mju_user_warning = OnWarning; });
+  InstallBoxBoxGuard();
   // mjVFS is about 2 MB: heap, never stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "backend/sim/box_box_guard.h"
 #include "backend/sim/mjcf.h"
 #include "station/errors.h"
 
@@ -858,7 +859,9 @@ void SimCellData::Tick() {
   }
   UpdateGravityFeedforward();
   const int n = cell_->options().substeps_per_sample;
+  const long dropped = PhantomBoxContactsDropped();  // per thread: this tick's steps only
   for (int k = 0; k < n; ++k) PhysicsSubstep(k);
+  phantom_contacts_ += PhantomBoxContactsDropped() - dropped;
   DemandNoWarnings(d_.get(), "simulation");
   // The native controller's references advance with the motion.
   for (size_t i = 0; i < arms_.size(); ++i) {

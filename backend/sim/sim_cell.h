@@ -199,6 +199,9 @@ class SimCellData {
   ArmVector QRefActive(int arm) const;       // references the servo is tracking now
   Vector6 TrueFtRaw(int sensor) const;       // noiseless, tared, undelayed
   double MaxContactForce() const;            // largest normal contact force now [N]
+  // Phantom box-box contacts the collider guard dropped in this cell's steps so far
+  // (box_box_guard.h: a MuJoCo 2.2 defect, counted to show where it struck).
+  long phantom_contacts_dropped() const { return phantom_contacts_; }
   const ThreadTruth& TrueThread(int thread) const { return threads_[thread].truth; }
   const mjData* mj() const { return d_.get(); }
   const mjModel* mj_model() const { return m_.get(); }
@@ -270,6 +273,7 @@ class SimCellData {
   MjDataPtr d_;
   std::mt19937_64 rng_;
   double time_ = 0.0;
+  long phantom_contacts_ = 0;
   bool started_ = false;
   std::vector<std::pair<int, Vector3>> conveyors_;  // conveyor joint, velocity in the world
   std::vector<ArmState> arms_;

@@ -261,6 +261,7 @@ bool Run::TickAndLog() {
   const double f = s.F_S_S.head<3>().norm();
   result_.peak_contact_force = std::max(result_.peak_contact_force, f);
   result_.peak_true_contact_force = std::max(result_.peak_true_contact_force, s.true_contact_force);
+  result_.phantom_contacts_dropped = data_.phantom_contacts_dropped();
   result_.samples.push_back(std::move(s));
   if (o_.observer) o_.observer(&data_, result_);
   // a skill inside a <parallel>: the other arms' native instructions go on after each tick

@@ -84,6 +84,7 @@ struct RunResult {
   double cycle_time_s = 0.0;
   double peak_contact_force = 0.0;    // largest measured |f| at the F/T sensor [N]
   double peak_true_contact_force = 0.0;
+  long phantom_contacts_dropped = 0;  // simulator diagnostics (SimCellData), reports only
   uint64_t seed = 0;
   std::string logged_arm, logged_sensor;
   std::vector<std::string> joint_names;
