@@ -235,6 +235,10 @@ std::string RunReportHtml(const Project& project, const RunResult& run,
   p.Card("peak F/T force" + (run.logged_sensor.empty() ? "" : " (" + run.logged_sensor + ")"),
          Fixed(run.peak_contact_force, 2) + " N");
   p.Card("peak contact force (simulator truth)", Fixed(run.peak_true_contact_force, 2) + " N");
+  // Only when the collider guard struck (box_box_guard.h): where to look if the run surprises.
+  if (run.phantom_contacts_dropped > 0)
+    p.Card("phantom box-box contacts dropped (MuJoCo 2.2 collider guard)",
+           std::to_string(run.phantom_contacts_dropped));
   if (!run.criteria.empty()) {
     const CriterionResult& c = run.criteria[0];
     p.Card("seat error (" + c.part_frame + ")", Fixed(c.position_error * 1000.0, 3) + " mm of " +

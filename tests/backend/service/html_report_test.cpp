@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "backend/service/plot.h"
 
 namespace fc {
@@ -286,6 +288,25 @@ TEST(RunReportHtml, WellFormedSelfContainedAndEscaped) {
     // the timing table's skill row and the cycle time
     EXPECT_NE(html.find("skill ins&lt;ert&gt;"), std::string::npos);
     EXPECT_NE(html.find(">2.000<"), std::string::npos);
+  }
+}
+
+TEST(RunReportHtml, ShowsTheDroppedPhantomContactsOnlyWhenThereWereAny) {
+  for (long dropped : {0L, 3L}) {
+    SCOPED_TRACE(dropped);
+    RunResult run = EvilRun(true);
+    run.phantom_contacts_dropped = dropped;
+    const std::string dir = TempDir("phantom" + std::to_string(dropped));
+    const std::string html = ReadText(WriteRunReport(EvilProject(), run, dir).html);
+    const size_t card = html.find("phantom box-box contacts dropped");
+    if (dropped == 0) {
+      EXPECT_EQ(card, std::string::npos);
+    } else {
+      ASSERT_NE(card, std::string::npos);
+      EXPECT_NE(html.find(">3<", card), std::string::npos);
+    }
+    std::ifstream json_in(dir + "/report.json");
+    EXPECT_EQ(nlohmann::json::parse(json_in)["phantom_box_contacts_dropped"], dropped);
   }
 }
 
