@@ -6,8 +6,8 @@
   both arms lift the case on the button and turn it thread up, the left arm picks a nut
   (pushed into place from both sides) and both screw it on with the recovery of Fig. 3.14 and
   the side-force end condition, the right arm turns it back into the intermediate storage;
-  the left arm puts the gray box into its pocket and snaps the switch in, and the right arm
-  puts the yellow case from the storage on top of the gray box. No tool change: one gripper
+  the left arm puts the gray box into its pocket, snaps the switch in and puts the two on the
+  table, and the right arm puts the yellow case from the storage on top of the gray box. No tool change: one gripper
   per arm.</description>
   <station file="station.xml"/>
   <program>
@@ -168,6 +168,17 @@
           <release arm="yumi/left"/>
           <movel arm="yumi/left" target="switch_retract" tool="gripper_left" speed="0.1"/>
         </task>
+        <task name="Put gray box and switch on table" reference_s="1">
+          <movel arm="yumi/left" target="box_pocket_above" tool="gripper_left" speed="0.3"/>
+          <movel arm="yumi/left" target="box_pocket_grasp" tool="gripper_left" speed="0.2"/>
+          <grip arm="yumi/left" part="gray_box"/>
+          <movel arm="yumi/left" target="box_pocket_above" tool="gripper_left" speed="0.3"/>
+          <movel arm="yumi/left" target="box_table_above" tool="gripper_left" speed="0.4"/>
+          <movel arm="yumi/left" target="box_table_place" tool="gripper_left" speed="0.2"/>
+          <release arm="yumi/left"/>
+          <movel arm="yumi/left" target="box_table_above" tool="gripper_left" speed="0.3"/>
+          <movel arm="yumi/left" target="left_clear" tool="gripper_left" speed="0.4"/>
+        </task>
       </sequence>
       <sequence arm="yumi/right">
         <task name="Put in intermediate storage" reference_s="4">
@@ -190,7 +201,7 @@
     </parallel>
     <task name="Put yellow case on top of gray box" reference_s="3">
       <movel arm="yumi/right" target="final_above" tool="gripper_right" speed="0.3"/>
-      <movel arm="yumi/right" target="final_place" tool="gripper_right" speed="0.05"/>
+      <movel arm="yumi/right" target="final_place" tool="gripper_right" speed="0.1"/>
       <release arm="yumi/right"/>
       <wait duration="0.2"/>
       <movel arm="yumi/right" target="final_back" tool="gripper_right" speed="0.1"/>

@@ -265,12 +265,26 @@
   <frame name="switch_approach_above" attached_to="switch_approach" xyz="0 0 -0.04" rpy_deg="0 0 0"/>
   <frame name="switch_retract" attached_to="pocket_corner" xyz="-0.021 0.0355 0.114" rpy_deg="180 0 0"/>
   <frame name="switch_centre" attached_to="switch" xyz="0 0 0" rpy_deg="0 0 0"/>
-  <!-- the final placement: the yellow case on top of the gray box with the switch, in the
-       box's pocket, its bottom on the box's corner pads (4 mm above its top), 10 mm to -y of
-       the box's centre so the nut under the case is clear of the box's end -->
+  <!-- the gray box with its switch out of the pocket onto the table (thesis Table 3.1's "Put
+       gray box and switch on table", freeing the fixture for the next cycle): taken at the
+       pocket's middle (the box has 3 mm of play there after the snapfit; the fingers, 4 mm
+       clear of it each side, centre it across x), by the same grasp as from its tray -->
+  <frame name="box_pocket_grasp" attached_to="box_pocket" xyz="0 -0.02 0.0536" rpy_deg="180 0 0"/>
+  <frame name="box_pocket_above" attached_to="box_pocket_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <!-- the product's place on the table, its bottom centre: beyond the case's pocket in x (the
+       right gripper, holding the case from -y, reaches back over the pocket's side), 2 mm
+       beyond the switch tray -->
+  <frame name="product_spot" attached_to="world" xyz="0.49 0.14 0" rpy_deg="0 0 0"/>
+  <frame name="box_table_place" attached_to="product_spot" xyz="0 -0.02 0.0481" rpy_deg="180 0 0"/>
+  <frame name="box_table_above" attached_to="box_table_place" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <!-- the left arm waits there, clear of the right one's final placement -->
+  <frame name="left_clear" attached_to="world" xyz="0.42 0.22 0.2" rpy_deg="180 0 0"/>
+  <!-- the final placement: the yellow case on top of the gray box with the switch, on the
+       table, its bottom on the box's corner pads (4 mm above its top), 10 mm to -y of the
+       box's centre so the nut under the case is clear of the box's end -->
   <frame name="box_centre" attached_to="gray_box" xyz="0 0 0" rpy_deg="0 0 0"/>
   <frame name="case_on_box" attached_to="gray_box" xyz="0 -0.010 0.0445" rpy_deg="0 0 0"/>
-  <frame name="final_case" attached_to="pocket_corner" xyz="-0.021 0.025 0.0385" rpy_deg="0 0 0"/>
+  <frame name="final_case" attached_to="product_spot" xyz="0 -0.010 0.0385" rpy_deg="0 0 0"/>
   <frame name="final_place" attached_to="final_case" xyz="0 -0.033 0.0295" rpy_deg="-90 0 0"/>
   <frame name="final_above" attached_to="final_place" xyz="0 -0.05 0" rpy_deg="0 0 0"/>
   <frame name="final_back" attached_to="final_place" xyz="0 0 -0.06" rpy_deg="0 0 0"/>

@@ -677,7 +677,8 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   // insertion, the two-arm lift and turn (the case lies on the button's flange only once
   // turned: lifted by the button alone it would stay behind), nut picking, two-arm screwing
   // with estimated forces, storage; the gray box into its pocket on the same sensor, the
-  // snapfit, the yellow case from the storage onto the gray box. Truth from the simulator.
+  // snapfit, the gray box with the switch onto the table and the yellow case from the storage
+  // on top of it. Truth from the simulator.
   const Loaded& l = Load("estop");
   RunOptions o;
   o.seed = 1;
@@ -733,7 +734,7 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   std::map<std::string, std::vector<std::string>> task_arms;
   for (const StepRecord& s : r.steps)
     if (!s.task.empty() && !s.arm.empty()) task_arms[s.task].push_back(s.arm);  // a wait has none
-  ASSERT_EQ(task_arms.size(), 15u);
+  ASSERT_EQ(task_arms.size(), 16u);
   for (const std::string& a : task_arms["Pick red button"]) EXPECT_EQ(a, "yumi/right");
   for (const std::string& a : task_arms["Pick nut"]) EXPECT_EQ(a, "yumi/left");
   for (const std::string& a : task_arms["Pick nut: push it into place"]) EXPECT_EQ(a, "yumi/left");
@@ -753,7 +754,17 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   EXPECT_GT(push_end, insert_start);
   EXPECT_EQ(task_arms["Put nut on thread, screw nut"].back(), "yumi/left+yumi/right");
   for (const std::string& a : task_arms["Do snapfit"]) EXPECT_EQ(a, "yumi/left");
+  for (const std::string& a : task_arms["Put gray box and switch on table"]) EXPECT_EQ(a, "yumi/left");
   for (const std::string& a : task_arms["Put yellow case on top of gray box"]) EXPECT_EQ(a, "yumi/right");
+  // the product ends on the table, off the fixture (free for the next cycle): the gray box
+  // where it was put down, not in its pocket on the sensor
+  const Isometry3* X_WB = nullptr;
+  for (const auto& [name, X] : r.final_part_poses)
+    if (name == "gray_box") X_WB = &X;
+  ASSERT_NE(X_WB, nullptr);
+  const Isometry3 X_WSpot = l.project.station.NominalFramePose("product_spot");
+  EXPECT_LT((X_WB->translation() - X_WSpot.translation()).head<2>().norm(), 0.004);
+  EXPECT_NEAR(X_WB->translation().z(), 0.0, 0.001);  // on the table top
   EXPECT_GT(r.cycle_time_s, 55.0);
   EXPECT_LT(r.cycle_time_s, 110.0);
 }
