@@ -810,7 +810,9 @@ TrialsReportFiles WriteTrialsReport(const Project& project, const std::vector<Ru
               {"success", r.success},
               {"outcome", r.outcome},
               {"cycle_time_s", r.cycle_time_s},
-              {"peak_contact_force_N", r.peak_contact_force}};
+              {"peak_contact_force_N", r.peak_contact_force},
+              {"peak_true_contact_force_N", r.peak_true_contact_force},
+              {"phantom_box_contacts_dropped", r.phantom_contacts_dropped}};
     if (!r.success) e["failure_group"] = FailureGroup(r.outcome);
     if (!r.criteria.empty()) e["seat_error_m"] = r.criteria[0].position_error;
     table.push_back(e);

@@ -383,10 +383,12 @@ TEST(RunReport, SkillStateWithoutSearchOutputDoesNotBreakTheReport) {
 TEST(TrialsReport, JsonListsGroupsWithSeedsAndExamples) {
   Project p;
   p.name = "trials";
-  const std::vector<RunResult> runs = {
+  std::vector<RunResult> runs = {
       Outcome(3, true, "", 4.8),
       Outcome(4, false, "grip box: the part is not between the fingers", 1.1),
       Outcome(5, false, "grip box: the part is not between the fingers", 1.2)};
+  runs[2].peak_true_contact_force = 7.5e4;  // the simulator's truth and its guard, per trial
+  runs[2].phantom_contacts_dropped = 2;
   const TrialsSummary s = SummarizeTrials(runs);
   const TrialsReportFiles f = WriteTrialsReport(p, runs, s, TempDir("trials"));
   EXPECT_TRUE(fs::exists(f.png));
@@ -397,6 +399,9 @@ TEST(TrialsReport, JsonListsGroupsWithSeedsAndExamples) {
   EXPECT_EQ(j["failure_reasons"][0]["seeds"], nlohmann::json({4, 5}));
   EXPECT_EQ(j["failure_reasons"][0]["example"], "grip box: the part is not between the fingers");
   EXPECT_EQ(j["runs"][1]["failure_group"], "grip box: the part is not between the fingers");
+  EXPECT_EQ(j["runs"][2]["peak_true_contact_force_N"], 7.5e4);
+  EXPECT_EQ(j["runs"][2]["phantom_box_contacts_dropped"], 2);
+  EXPECT_EQ(j["runs"][1]["phantom_box_contacts_dropped"], 0);
   EXPECT_NEAR(j["success_rate"].get<double>(), 1.0 / 3.0, 1e-12);
 }
 
