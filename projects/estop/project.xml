@@ -134,7 +134,7 @@
          the fixture (thesis 3.3: the storage step and the gray box's steps overlap) -->
     <parallel>
       <sequence arm="yumi/left">
-        <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.2"/>
+        <movel arm="yumi/left" target="retract_left_high" tool="nut_tool" speed="0.4" rot_speed_deg="180"/>
         <!-- the bottom box with the switch (thesis 3.3's snapfit subassembly) on the same sensor -->
         <task name="Pick gray box" reference_s="2">
           <movej arm="yumi/left" target="box_above" tool="gripper_left" speed="0.5"/>
@@ -166,8 +166,8 @@
             <bind tool="tip" to="switch_tip"/>
           </skill>
           <release arm="yumi/left"/>
-          <movel arm="yumi/left" target="switch_retract" tool="gripper_left" speed="0.1"/>
         </task>
+        <!-- from 25 mm over the switch (the snapfit's leave) straight on to over the box -->
         <task name="Put gray box and switch on table" reference_s="1">
           <movel arm="yumi/left" target="box_pocket_above" tool="gripper_left" speed="0.3"/>
           <movel arm="yumi/left" target="box_pocket_grasp" tool="gripper_left" speed="0.2"/>

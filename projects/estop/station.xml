@@ -263,7 +263,6 @@
   <frame name="switch_above" attached_to="switch_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
   <frame name="switch_approach" attached_to="pocket_corner" xyz="-0.0195 0.00971682679701 0.0751045041624" rpy_deg="165 0 0"/>
   <frame name="switch_approach_above" attached_to="switch_approach" xyz="0 0 -0.04" rpy_deg="0 0 0"/>
-  <frame name="switch_retract" attached_to="pocket_corner" xyz="-0.021 0.0355 0.114" rpy_deg="180 0 0"/>
   <frame name="switch_centre" attached_to="switch" xyz="0 0 0" rpy_deg="0 0 0"/>
   <!-- the gray box with its switch out of the pocket onto the table (thesis Table 3.1's "Put
        gray box and switch on table", freeing the fixture for the next cycle): taken at the
@@ -276,7 +275,7 @@
        beyond the switch tray -->
   <frame name="product_spot" attached_to="world" xyz="0.49 0.14 0" rpy_deg="0 0 0"/>
   <frame name="box_table_place" attached_to="product_spot" xyz="0 -0.02 0.0481" rpy_deg="180 0 0"/>
-  <frame name="box_table_above" attached_to="box_table_place" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="box_table_above" attached_to="box_table_place" xyz="0 0 -0.025" rpy_deg="0 0 0"/>
   <!-- the left arm waits there, clear of the right one's final placement -->
   <frame name="left_clear" attached_to="world" xyz="0.42 0.22 0.2" rpy_deg="180 0 0"/>
   <!-- the final placement: the yellow case on top of the gray box with the switch, on the

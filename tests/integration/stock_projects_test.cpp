@@ -765,6 +765,9 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   const Isometry3 X_WSpot = l.project.station.NominalFramePose("product_spot");
   EXPECT_LT((X_WB->translation() - X_WSpot.translation()).head<2>().norm(), 0.004);
   EXPECT_NEAR(X_WB->translation().z(), 0.0, 0.001);  // on the table top
+  // no knock anywhere in the cell: the simulator's largest contact force stays that of grips
+  // and presses (about 150 N here; a phantom box-box contact threw the case at 70 kN)
+  EXPECT_LT(r.peak_true_contact_force, 1000.0);
   EXPECT_GT(r.cycle_time_s, 55.0);
   EXPECT_LT(r.cycle_time_s, 110.0);
 }
