@@ -1,10 +1,13 @@
 #pragma once
-// A guard around MuJoCo 2.2's box-box collider. For two boxes resting face to face at almost
-// no penetration, that collider can return, next to the right contact, a phantom one whose
-// depth is a whole box width (MuJoCo issue #3476, fixed upstream in 3.x by bounding the depth
-// with the separating-axis overlap). The solver then pushes the boxes apart at metres per
-// second within one step. In the estop, the case clamped between the button's flange and the
-// nut was thrown at 17 m/s and the nut knocked off its seat (about 1 run in 40).
+// A guard around MuJoCo 2.2's box-box collider. For two boxes touching at almost no
+// penetration, that collider can return, next to the right contacts, a phantom one far deeper
+// than the boxes overlap (MuJoCo issue #3476: a whole box width for boxes resting face to
+// face; fixed upstream in 3.x by bounding the depth with the separating-axis overlap). The
+// solver then pushes the boxes apart at metres per second within one step. In the estop, a
+// 19.6 mm contact (the button peg's width) appeared between the peg and the case's wall 0.3 mm
+// from it; the case was thrown at 17 m/s and the nut knocked off its seat (about 1 run in 40).
+// The test's captured pose is another: 6.6 mm deep between a robot link and the case's floor
+// touching at 0.015 mm.
 //
 // The guard bounds every box-box contact the same way: along the contact's normal n, two
 // boxes cannot overlap by more than r1(n) + r2(n) - |(p2 - p1) . n|, r_i(n) being box i's
@@ -25,7 +28,8 @@ double BoxOverlapAlong(const mjtNum n[3], const mjtNum p1[3], const mjtNum R1[9]
                        const mjtNum h1[3], const mjtNum p2[3], const mjtNum R2[9],
                        const mjtNum h2[3]);
 
-// Phantom contacts the guard dropped on this thread since it started.
+// Phantom contacts the guard dropped on this thread since it started (one per collision pass
+// that returned one: a phantom lasting n physics steps counts n).
 long PhantomBoxContactsDropped();
 
 }  // namespace fc

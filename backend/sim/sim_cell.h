@@ -199,8 +199,8 @@ class SimCellData {
   ArmVector QRefActive(int arm) const;       // references the servo is tracking now
   Vector6 TrueFtRaw(int sensor) const;       // noiseless, tared, undelayed
   double MaxContactForce() const;            // largest normal contact force now [N]
-  // Phantom box-box contacts the collider guard dropped in this cell's steps so far
-  // (box_box_guard.h: a MuJoCo 2.2 defect, counted to show where it struck).
+  // Phantom box-box contacts the collider guard dropped in this cell's physics steps so far,
+  // counted once per step (box_box_guard.h: a MuJoCo 2.2 defect, counted to show it struck).
   long phantom_contacts_dropped() const { return phantom_contacts_; }
   const ThreadTruth& TrueThread(int thread) const { return threads_[thread].truth; }
   const mjData* mj() const { return d_.get(); }

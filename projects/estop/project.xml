@@ -212,8 +212,9 @@
     <pose part_frame="button_bottom" target_frame="case_hole_bottom" tolerance="0.0007"/>
     <pose part_frame="nut_bottom" target_frame="nut_seat" tolerance="0.0005"/>
     <pose part_frame="switch_centre" target_frame="slot_centre" tolerance="0.0008"/>
-    <!-- the case where it stands on all four of the box's pads: the box has 3 mm of play in
-         its pocket after the snapfit and the case is put down by position -->
+    <!-- the case where it stands on all four of the box's pads: put down by position on a box
+         that had 3 mm of play in its pocket when the left arm took it out, and turned by up
+         to 1.7 degrees on the button's square peg (0.3 mm of play) by the screwing -->
     <pose part_frame="case_centre" target_frame="case_on_box" tolerance="0.006"/>
   </success>
 </project>

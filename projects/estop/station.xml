@@ -6,8 +6,8 @@
      (pushed into place from both sides) and the two arms screw it on (forces estimated from
      the motor torques, thesis 8.3); the right arm turns it back and puts it into the
      intermediate storage. Then the left arm puts the gray bottom box into its pocket on the
-     same sensor and snaps the switch into it, and the right arm puts the yellow case from the
-     storage on top of the gray box. One gripper per arm does everything (the thesis changed
+     same sensor, snaps the switch into it and puts the two on the table, and the right arm
+     puts the yellow case from the storage on top of the gray box there. One gripper per arm does everything (the thesis changed
      the left one's tool twice). World = YuMi's base frame, table top z = 0.
      Units: metres, kilograms, degrees. -->
 <station version="1">
@@ -279,11 +279,12 @@
   <!-- the left arm waits there, clear of the right one's final placement -->
   <frame name="left_clear" attached_to="world" xyz="0.42 0.22 0.2" rpy_deg="180 0 0"/>
   <!-- the final placement: the yellow case on top of the gray box with the switch, on the
-       table, its bottom on the box's corner pads (4 mm above its top), 10 mm to -y of the
-       box's centre so the nut under the case is clear of the box's end -->
+       table, its bottom 0.5 mm over the box's corner pads (4 mm above its top; the case's
+       centre 10 mm above its bottom), 10 mm to -y of the box's centre so the nut under the
+       case is clear of the box's end -->
   <frame name="box_centre" attached_to="gray_box" xyz="0 0 0" rpy_deg="0 0 0"/>
   <frame name="case_on_box" attached_to="gray_box" xyz="0 -0.010 0.0445" rpy_deg="0 0 0"/>
-  <frame name="final_case" attached_to="product_spot" xyz="0 -0.010 0.0385" rpy_deg="0 0 0"/>
+  <frame name="final_case" attached_to="product_spot" xyz="0 -0.010 0.0445" rpy_deg="0 0 0"/>
   <frame name="final_place" attached_to="final_case" xyz="0 -0.033 0.0295" rpy_deg="-90 0 0"/>
   <frame name="final_above" attached_to="final_place" xyz="0 -0.05 0" rpy_deg="0 0 0"/>
   <frame name="final_back" attached_to="final_place" xyz="0 0 -0.06" rpy_deg="0 0 0"/>

@@ -621,6 +621,12 @@ const ThreadTruth* FinalThread(const RunResult& r, const std::string& name) {
   return nullptr;
 }
 
+const Isometry3* FinalPartPose(const RunResult& r, const std::string& name) {
+  for (const auto& [n, X] : r.final_part_poses)
+    if (n == name) return &X;
+  return nullptr;
+}
+
 TEST(ScrewNutTest, TheNutIsPickedPushedIntoPlaceAndScrewedTightWithEstimatedForces) {
   // Thesis 3.3, Fig. 3.14: the nut pushed into its pick position from both sides, the right
   // arm holding the button thread up, the left screwing a whole turn per grip; no F/T sensor:
@@ -724,9 +730,7 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   EXPECT_GT(t->clamp_force, 10.0);
   EXPECT_GE(t->grip_slips, 1);
   // turned and turned back: the case ends upright, on the gray box
-  const Isometry3* X_WC = nullptr;
-  for (const auto& [name, X] : r.final_part_poses)
-    if (name == "yellow_case") X_WC = &X;
+  const Isometry3* X_WC = FinalPartPose(r, "yellow_case");
   ASSERT_NE(X_WC, nullptr);
   EXPECT_GT(X_WC->linear()(2, 2), 0.99);
   // the task table (thesis Table 3.1): the picks on one arm each, the turn and the screwing
@@ -758,9 +762,7 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   for (const std::string& a : task_arms["Put yellow case on top of gray box"]) EXPECT_EQ(a, "yumi/right");
   // the product ends on the table, off the fixture (free for the next cycle): the gray box
   // where it was put down, not in its pocket on the sensor
-  const Isometry3* X_WB = nullptr;
-  for (const auto& [name, X] : r.final_part_poses)
-    if (name == "gray_box") X_WB = &X;
+  const Isometry3* X_WB = FinalPartPose(r, "gray_box");
   ASSERT_NE(X_WB, nullptr);
   const Isometry3 X_WSpot = l.project.station.NominalFramePose("product_spot");
   EXPECT_LT((X_WB->translation() - X_WSpot.translation()).head<2>().norm(), 0.004);

@@ -303,7 +303,7 @@ TEST(RunReportHtml, ShowsTheDroppedPhantomContactsOnlyWhenThereWereAny) {
       EXPECT_EQ(card, std::string::npos);
     } else {
       ASSERT_NE(card, std::string::npos);
-      EXPECT_NE(html.find(">3<", card), std::string::npos);
+      EXPECT_EQ(html.find("<span class=\"v\">", card), html.find("<span class=\"v\">3</span>", card));
     }
     std::ifstream json_in(dir + "/report.json");
     EXPECT_EQ(nlohmann::json::parse(json_in)["phantom_box_contacts_dropped"], dropped);

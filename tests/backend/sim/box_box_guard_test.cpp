@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "backend/sim/box_box_guard.h"
@@ -34,6 +35,43 @@ TEST(BoxOverlapAlong, ABoxTurnedAboutZShowsItsHalfDiagonalProjection) {
   const mjtNum point[3] = {0.02, 0, 0}, zero[3] = {0, 0, 0};
   EXPECT_NEAR(BoxOverlapAlong(n, p, R, h, point, kIdentity, zero), 0.03 * c + 0.01 * s - 0.02,
               1e-15);
+}
+
+TEST(BoxOverlapAlong, AGenerallyTurnedBoxMatchesItsProjectedCorners) {
+  // Box 1 turned Rz(30 deg) Rx(40 deg), seen along an oblique axis; the independent answer
+  // projects its eight corners (and box 2's) and intersects the two intervals.
+  const double a = M_PI / 6, b = 2 * M_PI / 9;
+  const double Rz[3][3] = {{std::cos(a), -std::sin(a), 0}, {std::sin(a), std::cos(a), 0}, {0, 0, 1}};
+  const double Rx[3][3] = {{1, 0, 0}, {0, std::cos(b), -std::sin(b)}, {0, std::sin(b), std::cos(b)}};
+  mjtNum R[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      R[3 * i + j] = 0;
+      for (int k = 0; k < 3; ++k) R[3 * i + j] += Rz[i][k] * Rx[k][j];
+    }
+  const double len = std::sqrt(0.3 * 0.3 + 0.5 * 0.5 + 0.8 * 0.8);
+  const mjtNum n[3] = {0.3 / len, -0.5 / len, 0.8 / len};
+  const mjtNum p1[3] = {0.01, 0.02, 0.03}, h1[3] = {0.03, 0.01, 0.02};
+  const mjtNum p2[3] = {0.02, 0.0, 0.05}, h2[3] = {0.005, 0.015, 0.01};
+  auto interval = [&](const mjtNum* p, const mjtNum* Rm, const mjtNum* h, double* lo, double* hi) {
+    *lo = 1e9, *hi = -1e9;
+    for (int c = 0; c < 8; ++c) {
+      double x[3];
+      for (int i = 0; i < 3; ++i) {
+        x[i] = p[i];
+        for (int k = 0; k < 3; ++k) x[i] += Rm[3 * i + k] * ((c >> k) & 1 ? h[k] : -h[k]);
+      }
+      const double s = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
+      *lo = std::min(*lo, s), *hi = std::max(*hi, s);
+    }
+  };
+  double lo1, hi1, lo2, hi2;
+  interval(p1, R, h1, &lo1, &hi1);
+  interval(p2, kIdentity, h2, &lo2, &hi2);
+  ASSERT_GT(hi1, lo2);  // partly overlapping, neither inside the other
+  ASSERT_LT(lo1, lo2);
+  ASSERT_LT(hi1, hi2);
+  EXPECT_NEAR(BoxOverlapAlong(n, p1, R, h1, p2, kIdentity, h2), hi1 - lo2, 1e-12);
 }
 
 // Two free boxes with the sizes of the captured pair; their poses are written straight into
@@ -85,6 +123,38 @@ TEST_F(CapturedPose, BoxesMovedApartGiveNoContactAndDropNothing) {
   mjContact con[mjMAXCONPAIR];
   EXPECT_EQ(mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX](m_.get(), d_.get(), con, 0, 1, 0), 0);
   EXPECT_EQ(PhantomBoxContactsDropped() - before, 0);
+}
+
+// A box resting flat on a bigger one: MuJoCo's face contacts lie at the overlap bound itself
+// and must all be kept, also with a margin that reports them before they touch.
+TEST(BoxBoxGuard, KeepsEveryContactOfABoxRestingFlatOnAnother) {
+  const MjModelPtr m = LoadMjcfFromString(
+      "<mujoco><worldbody>"
+      "<body><freejoint/><geom type=\"box\" size=\"0.05 0.05 0.01\"/></body>"
+      "<body><freejoint/><geom type=\"box\" size=\"0.02 0.03 0.01\"/></body>"
+      "</worldbody></mujoco>");
+  MjDataPtr d(mj_makeData(m.get()));
+  mj_kinematics(m.get(), d.get());
+  for (const double gap : {-1e-5, 5e-4}) {  // 0.01 mm into it; 0.5 mm over it
+    SCOPED_TRACE(gap);
+    const mjtNum p1[3] = {0, 0, 0}, p2[3] = {0.004, -0.003, 0.02 + gap};
+    for (int k = 0; k < 3; ++k) {
+      d->geom_xpos[k] = p1[k];
+      d->geom_xpos[3 + k] = p2[k];
+    }
+    for (int k = 0; k < 9; ++k) d->geom_xmat[k] = d->geom_xmat[9 + k] = kIdentity[k];
+    const long before = PhantomBoxContactsDropped();
+    mjContact con[mjMAXCONPAIR];
+    const int n = mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX](m.get(), d.get(), con, 0, 1, 0.001);
+    EXPECT_EQ(PhantomBoxContactsDropped() - before, 0);
+    ASSERT_EQ(n, 4);  // the small box's four bottom corners
+    // Never deeper than the boxes overlap (MuJoCo 2.2 reports half the depth of this face
+    // contact, -0.005 mm; over the face, the gap itself).
+    for (int i = 0; i < n; ++i) {
+      EXPECT_GE(con[i].dist, gap - 1e-9);
+      EXPECT_LE(con[i].dist, std::max(gap, 0.0) + 1e-9);
+    }
+  }
 }
 
 }  // namespace
