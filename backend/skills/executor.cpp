@@ -261,7 +261,6 @@ bool Run::TickAndLog() {
   const double f = s.F_S_S.head<3>().norm();
   result_.peak_contact_force = std::max(result_.peak_contact_force, f);
   result_.peak_true_contact_force = std::max(result_.peak_true_contact_force, s.true_contact_force);
-  result_.phantom_contacts_dropped = data_.phantom_contacts_dropped();
   result_.samples.push_back(std::move(s));
   if (o_.observer) o_.observer(&data_, result_);
   // a skill inside a <parallel>: the other arms' native instructions go on after each tick
@@ -928,6 +927,7 @@ RunResult Run::Execute() {
     Fail(std::string("simulation error: ") + e.what());
   }
   result_.cycle_time_s = data_.time();
+  result_.phantom_contacts_dropped = data_.phantom_contacts_dropped();
   for (StepRecord& s : result_.steps)
     if (s.t_end == 0.0 && s.fired_by.empty()) {
       s.t_end = data_.time();

@@ -7,9 +7,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+
+#include <Eigen/Geometry>
 
 #include "backend/sim/box_box_guard.h"
 #include "backend/sim/mujoco_model.h"
+#include "station/transforms.h"
 
 namespace fc {
 namespace {
@@ -40,52 +45,62 @@ TEST(BoxOverlapAlong, ABoxTurnedAboutZShowsItsHalfDiagonalProjection) {
 TEST(BoxOverlapAlong, AGenerallyTurnedBoxMatchesItsProjectedCorners) {
   // Box 1 turned Rz(30 deg) Rx(40 deg), seen along an oblique axis; the independent answer
   // projects its eight corners (and box 2's) and intersects the two intervals.
-  const double a = M_PI / 6, b = 2 * M_PI / 9;
-  const double Rz[3][3] = {{std::cos(a), -std::sin(a), 0}, {std::sin(a), std::cos(a), 0}, {0, 0, 1}};
-  const double Rx[3][3] = {{1, 0, 0}, {0, std::cos(b), -std::sin(b)}, {0, std::sin(b), std::cos(b)}};
-  mjtNum R[9];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      R[3 * i + j] = 0;
-      for (int k = 0; k < 3; ++k) R[3 * i + j] += Rz[i][k] * Rx[k][j];
-    }
-  const double len = std::sqrt(0.3 * 0.3 + 0.5 * 0.5 + 0.8 * 0.8);
-  const mjtNum n[3] = {0.3 / len, -0.5 / len, 0.8 / len};
-  const mjtNum p1[3] = {0.01, 0.02, 0.03}, h1[3] = {0.03, 0.01, 0.02};
-  const mjtNum p2[3] = {0.02, 0.0, 0.05}, h2[3] = {0.005, 0.015, 0.01};
-  auto interval = [&](const mjtNum* p, const mjtNum* Rm, const mjtNum* h, double* lo, double* hi) {
-    *lo = 1e9, *hi = -1e9;
+  const Matrix3 R1 = (Eigen::AngleAxisd(M_PI / 6, Vector3::UnitZ()) *
+                      Eigen::AngleAxisd(2 * M_PI / 9, Vector3::UnitX()))
+                         .toRotationMatrix();
+  const Vector3 n = Vector3(0.3, -0.5, 0.8).normalized();
+  const Vector3 p1(0.01, 0.02, 0.03), h1(0.03, 0.01, 0.02);
+  const Vector3 p2(0.02, 0.0, 0.05), h2(0.005, 0.015, 0.01);
+  auto interval = [&](const Vector3& p, const Matrix3& R, const Vector3& h) {
+    double lo = 1e9, hi = -1e9;
     for (int c = 0; c < 8; ++c) {
-      double x[3];
-      for (int i = 0; i < 3; ++i) {
-        x[i] = p[i];
-        for (int k = 0; k < 3; ++k) x[i] += Rm[3 * i + k] * ((c >> k) & 1 ? h[k] : -h[k]);
-      }
-      const double s = x[0] * n[0] + x[1] * n[1] + x[2] * n[2];
-      *lo = std::min(*lo, s), *hi = std::max(*hi, s);
+      const Vector3 corner((c & 1 ? 1 : -1) * h.x(), (c & 2 ? 1 : -1) * h.y(), (c & 4 ? 1 : -1) * h.z());
+      const double s = n.dot(p + R * corner);
+      lo = std::min(lo, s), hi = std::max(hi, s);
     }
+    return std::make_pair(lo, hi);
   };
-  double lo1, hi1, lo2, hi2;
-  interval(p1, R, h1, &lo1, &hi1);
-  interval(p2, kIdentity, h2, &lo2, &hi2);
+  const auto [lo1, hi1] = interval(p1, R1, h1);
+  const auto [lo2, hi2] = interval(p2, Matrix3::Identity(), h2);
   ASSERT_GT(hi1, lo2);  // partly overlapping, neither inside the other
   ASSERT_LT(lo1, lo2);
   ASSERT_LT(hi1, hi2);
-  EXPECT_NEAR(BoxOverlapAlong(n, p1, R, h1, p2, kIdentity, h2), hi1 - lo2, 1e-12);
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R1_rows = R1;  // MuJoCo's xmat layout
+  EXPECT_NEAR(BoxOverlapAlong(n.data(), p1.data(), R1_rows.data(), h1.data(), p2.data(),
+                              kIdentity, h2.data()),
+              hi1 - lo2, 1e-12);
 }
 
-// Two free boxes with the sizes of the captured pair; their poses are written straight into
-// mjData (as the captured xpos/xmat, to the last bit) and the collider is called on them.
+// Two free boxes of the given half sizes, geoms 0 and 1; a test writes their poses straight
+// into mjData (xpos, row-major xmat) and calls the collider on them.
+struct TwoBoxes {
+  TwoBoxes(const char* size0, const char* size1)
+      : m(LoadMjcfFromString(std::string("<mujoco><worldbody>") +
+                             "<body><freejoint/><geom type=\"box\" size=\"" + size0 + "\"/></body>" +
+                             "<body><freejoint/><geom type=\"box\" size=\"" + size1 + "\"/></body>" +
+                             "</worldbody></mujoco>")),
+        d(mj_makeData(m.get())) {
+    mj_kinematics(m.get(), d.get());
+  }
+  void SetPose(int g, const mjtNum p[3], const mjtNum R[9]) {
+    for (int k = 0; k < 3; ++k) d->geom_xpos[3 * g + k] = p[k];
+    for (int k = 0; k < 9; ++k) d->geom_xmat[9 * g + k] = R[k];
+  }
+  // The (guarded) box-box collider on the pair; *dropped: the phantoms it dropped.
+  int Collide(mjContact* con, double margin, long* dropped) {
+    const long before = PhantomBoxContactsDropped();
+    const int n = mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX](m.get(), d.get(), con, 0, 1, margin);
+    *dropped = PhantomBoxContactsDropped() - before;
+    return n;
+  }
+  MjModelPtr m;
+  MjDataPtr d;
+};
+
+// The captured pair: a robot link's box and the case's floor, as xpos/xmat to the last bit.
 class CapturedPose : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_ = LoadMjcfFromString(
-        "<mujoco><worldbody>"
-        "<body name=\"link\"><freejoint/><geom type=\"box\" size=\"0.0425 0.025 0.04\"/></body>"
-        "<body name=\"case\"><freejoint/><geom type=\"box\" size=\"0.02 0.0415 0.0025\"/></body>"
-        "</worldbody></mujoco>");
-    d_.reset(mj_makeData(m_.get()));
-    mj_kinematics(m_.get(), d_.get());
     const mjtNum pos[2][3] = {{0.34238157379538431, 0.031483544808423407, 0.30388063184825798},
                               {0.40576280742439852, 0.013657178790335156, 0.26587926108087989}};
     const mjtNum mat[2][9] = {
@@ -95,58 +110,47 @@ class CapturedPose : public ::testing::Test {
         {-0.99815889698890825, 0.060486783904162941, -0.0044905829039511239,
          0.060399880682074053, 0.99802145085661398, 0.017465338349163067,
          0.005538120211532124, 0.017161952190547076, -0.99983738508896158}};
-    for (int g = 0; g < 2; ++g) {
-      for (int k = 0; k < 3; ++k) d_->geom_xpos[3 * g + k] = pos[g][k];
-      for (int k = 0; k < 9; ++k) d_->geom_xmat[9 * g + k] = mat[g][k];
-    }
+    for (int g = 0; g < 2; ++g) boxes_.SetPose(g, pos[g], mat[g]);
   }
-  MjModelPtr m_;
-  MjDataPtr d_;
+  TwoBoxes boxes_{"0.0425 0.025 0.04", "0.02 0.0415 0.0025"};
 };
 
 TEST_F(CapturedPose, ThePhantomContactIsDroppedAndTheTouchingOneKept) {
-  const long before = PhantomBoxContactsDropped();
   mjContact con[mjMAXCONPAIR];
-  const int n = mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX](m_.get(), d_.get(), con, 0, 1, 0);
+  long dropped = 0;
+  const int n = boxes_.Collide(con, 0, &dropped);
   // MuJoCo 2.2 returned two contacts here: 0.0149 mm deep (right) and 6.59 mm (phantom).
-  EXPECT_EQ(PhantomBoxContactsDropped() - before, 1);
+  EXPECT_EQ(dropped, 1);
   ASSERT_EQ(n, 1);
   EXPECT_NEAR(con[0].dist, -1.48817704e-05, 1e-10);
-  const double bound = BoxOverlapAlong(con[0].frame, d_->geom_xpos, d_->geom_xmat, m_->geom_size,
-                                       d_->geom_xpos + 3, d_->geom_xmat + 9, m_->geom_size + 3);
+  const mjData* d = boxes_.d.get();
+  const mjtNum* size = boxes_.m->geom_size;
+  const double bound = BoxOverlapAlong(con[0].frame, d->geom_xpos, d->geom_xmat, size,
+                                       d->geom_xpos + 3, d->geom_xmat + 9, size + 3);
   EXPECT_LE(-con[0].dist, bound + 1e-7);
 }
 
 TEST_F(CapturedPose, BoxesMovedApartGiveNoContactAndDropNothing) {
-  d_->geom_xpos[3 * 1 + 0] += 0.01;  // the case 10 mm further along the normal (about +x)
-  const long before = PhantomBoxContactsDropped();
+  boxes_.d->geom_xpos[3 * 1 + 0] += 0.01;  // the case 10 mm further along the normal (about +x)
   mjContact con[mjMAXCONPAIR];
-  EXPECT_EQ(mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX](m_.get(), d_.get(), con, 0, 1, 0), 0);
-  EXPECT_EQ(PhantomBoxContactsDropped() - before, 0);
+  long dropped = 0;
+  EXPECT_EQ(boxes_.Collide(con, 0, &dropped), 0);
+  EXPECT_EQ(dropped, 0);
 }
 
 // A box resting flat on a bigger one: MuJoCo's face contacts lie at the overlap bound itself
 // and must all be kept, also with a margin that reports them before they touch.
 TEST(BoxBoxGuard, KeepsEveryContactOfABoxRestingFlatOnAnother) {
-  const MjModelPtr m = LoadMjcfFromString(
-      "<mujoco><worldbody>"
-      "<body><freejoint/><geom type=\"box\" size=\"0.05 0.05 0.01\"/></body>"
-      "<body><freejoint/><geom type=\"box\" size=\"0.02 0.03 0.01\"/></body>"
-      "</worldbody></mujoco>");
-  MjDataPtr d(mj_makeData(m.get()));
-  mj_kinematics(m.get(), d.get());
+  TwoBoxes boxes("0.05 0.05 0.01", "0.02 0.03 0.01");
   for (const double gap : {-1e-5, 5e-4}) {  // 0.01 mm into it; 0.5 mm over it
     SCOPED_TRACE(gap);
-    const mjtNum p1[3] = {0, 0, 0}, p2[3] = {0.004, -0.003, 0.02 + gap};
-    for (int k = 0; k < 3; ++k) {
-      d->geom_xpos[k] = p1[k];
-      d->geom_xpos[3 + k] = p2[k];
-    }
-    for (int k = 0; k < 9; ++k) d->geom_xmat[k] = d->geom_xmat[9 + k] = kIdentity[k];
-    const long before = PhantomBoxContactsDropped();
+    const mjtNum p0[3] = {0, 0, 0}, p1[3] = {0.004, -0.003, 0.02 + gap};
+    boxes.SetPose(0, p0, kIdentity);
+    boxes.SetPose(1, p1, kIdentity);
     mjContact con[mjMAXCONPAIR];
-    const int n = mjCOLLISIONFUNC[mjGEOM_BOX][mjGEOM_BOX](m.get(), d.get(), con, 0, 1, 0.001);
-    EXPECT_EQ(PhantomBoxContactsDropped() - before, 0);
+    long dropped = 0;
+    const int n = boxes.Collide(con, 0.001, &dropped);
+    EXPECT_EQ(dropped, 0);
     ASSERT_EQ(n, 4);  // the small box's four bottom corners
     // Never deeper than the boxes overlap (MuJoCo 2.2 reports half the depth of this face
     // contact, -0.005 mm; over the face, the gap itself).
