@@ -12,7 +12,8 @@
 namespace fc::xmlio {
 
 namespace {
-bool InList(const char* name, std::initializer_list<const char*> list) {
+template <class List>
+bool InList(const char* name, const List& list) {
   for (const char* a : list)
     if (std::string(a) == name) return true;
   return false;
@@ -72,6 +73,10 @@ void Element::AllowAttributes(std::initializer_list<const char*> allowed) const 
 }
 
 void Element::AllowChildren(std::initializer_list<const char*> allowed) const {
+  AllowChildren(std::vector<const char*>(allowed));
+}
+
+void Element::AllowChildren(const std::vector<const char*>& allowed) const {
   for (const tinyxml2::XMLElement* c = e_->FirstChildElement(); c; c = c->NextSiblingElement()) {
     if (!InList(c->Name(), allowed))
       throw InputError(file_, c->GetLineNum(), path_ + "/" + c->Name(), "unknown element");

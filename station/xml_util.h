@@ -27,6 +27,7 @@ class Element {
   void AllowAttributes(std::initializer_list<const char*> allowed) const;
   // Fails on any child element whose name is not in `allowed`.
   void AllowChildren(std::initializer_list<const char*> allowed) const;
+  void AllowChildren(const std::vector<const char*>& allowed) const;
 
   bool Has(const char* attr) const;
   std::string String(const char* attr) const;                      // required

@@ -26,7 +26,8 @@ class Writer {
         "     the external iTaSC controller at 250 Hz between a <handover> in and a <handover> out.\n"
         "     Poses: xyz [m] and quat_wxyz (w >= 0) of `of` in `in` (world, or the robot base);\n"
         "     movej speed: fraction of the joint speed limits; movel speed m/s; skill values in\n"
-        "     the unit each names. Nominal poses: parts at their nominal places. ");
+        "     the unit each names. Nominal poses: parts at their nominal places. An instruction\n"
+        "     with if=\"<skill id>=<state>\" runs only when that skill ended in that state. ");
     x_.OpenElement("program");
     x_.PushAttribute("version", "1");
     x_.PushAttribute("project", p_.name.c_str());
@@ -97,6 +98,14 @@ class Writer {
     x_.PushAttribute("n", ++n_);
     if (in.line > 0) x_.PushAttribute("line", in.line);
     if (!in.arm.empty()) x_.PushAttribute("arm", in.arm.c_str());
+    If(in);
+  }
+  // An instruction inside <if>s: if="<skill id>=<state> ..." (every one must hold).
+  void If(const Instruction& in) {
+    if (in.conditions.empty()) return;
+    std::string c;
+    for (const RunCondition& k : in.conditions) c += (c.empty() ? "" : " ") + k.skill_id + "=" + k.state;
+    x_.PushAttribute("if", c.c_str());
   }
   Isometry3 X_WB(const std::string& arm) const {
     return p_.station.RobotPlacement(arm.substr(0, arm.find('/'))).X_WB;
@@ -190,6 +199,7 @@ class Writer {
     x_.PushAttribute("from", from);
     x_.PushAttribute("to", to);
     x_.PushAttribute("arms", (in.arm + (in.arm2.empty() ? "" : " " + in.arm2)).c_str());
+    If(in);
     if (with_sensors) {
       x_.PushAttribute("sensors", in.sensor.c_str());
       x_.PushComment(" the sensors are biased; the controller starts from the native joint references ");
@@ -237,6 +247,7 @@ class Writer {
     Handover("native", "external", in, true);
     Head("skill", in);
     x_.PushAttribute("name", name.c_str());
+    if (!in.id.empty()) x_.PushAttribute("id", in.id.c_str());
     if (!in.arm2.empty()) x_.PushAttribute("arm2", in.arm2.c_str());
     x_.PushAttribute("sensor", in.sensor.c_str());
     x_.PushAttribute("source", RelativePath(in.skill_file, p_.folder).c_str());

@@ -19,8 +19,9 @@
 //     <parallel n line> <sequence arm> native instructions and one-arm skills </sequence> ...
 //                       </parallel>
 //     <handover n from="native" to="external" arms sensors/>   before a sensor skill
-//     <skill n line name arm [arm2] sensor source scxml level force_limit debounce_samples
-//            arm_delay initial>                   the skill's state machine, bound
+//     <skill n line name [id] arm [arm2] sensor source scxml level force_limit debounce_samples
+//            arm_delay initial>                   the skill's state machine, bound; id: what
+//                                                 the if attributes name
 //       <frame id bound_to> <pose in="base|world"/> </frame>   f1 (velocity_world: conveyor)
 //       <tool id bound_to xyz quat_wxyz/>           f2 on the flange
 //       <chain id base tip frame tool/>             two-arm skills (thesis 3.3)
@@ -32,6 +33,9 @@
 //     </skill>
 //     <handover n from="external" to="native" arms/>            after it
 //   </program>
+//
+// Every instruction inside the project's <if>s carries if="<skill id>=<state> ...": it runs
+// only when each of those skills ended in that state.
 //
 // Units: metres, seconds, newtons, radians inside <skill> (each value's unit attribute says
 // which); movej speed is the fraction of the joint speed limits, movel speed m/s. Quaternions

@@ -152,6 +152,7 @@ class ModuleWriter {
       if (s.arms.empty() || s.arms.count(arm_)) Top(*s.in);
     }
     if (sync && !segments.empty()) SyncPoint(++syncs);
+    Guard({});
 
     std::ostringstream o;
     const std::string task = RapidTaskName(S_, arm_);
@@ -167,7 +168,8 @@ class ModuleWriter {
       << "  ! links beyond the flange (inertia 0), else 0.1 kg at the TCP. MoveJ: vmax scaled by\n"
       << "  ! VelSet to the joint speed fraction; MoveL: v<mm/s>_r<deg/s> unless predefined. fine\n"
       << "  ! zones: the executor's moves end at rest. A tool changer's lock: the digital output\n"
-      << "  ! do_<coupler>, then its lock time. See README.md, Code generation.\n\n";
+      << "  ! do_<coupler>, then its lock time. The project's <if>s: IF on end_<skill id>, the state\n"
+      << "  ! that skill ended in. See README.md, Code generation.\n\n";
     for (const ToolSpec& t : S_.spec.tools)
       if (t.robot + "/" + t.arm == arm_)
         o << "  PERS tooldata " << RapidName("t_", t.name) << " := [TRUE," << PoseText(t.X_ET) << ","
@@ -175,6 +177,8 @@ class ModuleWriter {
     for (const FixtureSpec* f : wobjs_)
       o << "  PERS wobjdata " << RapidName("wobj_", f->name) << " := [FALSE,TRUE,\"\","
         << PoseText(X_WB(S_, arm_).inverse() * S_.FixturePose(*f)) << ",[[0,0,0],[1,0,0,0]]];\n";
+    // a skill's end state for the IFs of the project's <if>s: shared by the tasks (PERS)
+    for (const std::string& e : ends_) o << "  PERS string " << e << " := \"\";\n";
     for (const auto* list : {&speed_decls_, &joint_decls_, &target_decls_})
       for (const std::string& d : *list) o << d << "\n";
     if (sync) {
@@ -192,9 +196,35 @@ class ModuleWriter {
   }
 
  private:
-  void SyncPoint(int k) { body_.push_back("WaitSyncTask sync" + std::to_string(k) + ", task_list;"); }
+  void SyncPoint(int k) {
+    Guard({});
+    body_.push_back("WaitSyncTask sync" + std::to_string(k) + ", task_list;");
+  }
+
+  static std::string EndVar(const std::string& skill_id) { return RapidName("end_", skill_id); }
+
+  // The project's <if>s: the lines of instructions with conditions `c` go into an IF on the
+  // skills' end states; a change of conditions closes the open one first.
+  void Guard(const std::vector<RunCondition>& c) {
+    if (c == open_) return;
+    if (!open_.empty()) {
+      for (size_t k = open_at_; k < body_.size(); ++k) body_[k] = "  " + body_[k];
+      body_.push_back("ENDIF");
+    }
+    open_ = c;
+    override_ = -1;  // VelSet may or may not have run inside the IF
+    if (c.empty()) return;
+    std::string test;
+    for (const RunCondition& k : c) {
+      test += (test.empty() ? "" : " AND ") + EndVar(k.skill_id) + " = \"" + k.state + "\"";
+      ends_.insert(EndVar(k.skill_id));
+    }
+    body_.push_back("IF " + test + " THEN");
+    open_at_ = body_.size();
+  }
 
   void Top(const Instruction& in) {
+    Guard(in.conditions);
     if (in.kind == Instruction::Kind::kParallel) {
       for (const std::vector<Instruction>& seq : in.branches)
         if (!seq.empty() && seq.front().arm == arm_) {
@@ -228,6 +258,7 @@ class ModuleWriter {
   }
 
   void Native(const Instruction& in) {
+    Guard(in.conditions);
     using K = Instruction::Kind;
     const bool smart_gripper = ref_.model(S_).joints.size() == 7;  // YuMi's arms
     const std::string grip_do = RapidName("do_grip_", ref_.model(S_).name);
@@ -309,6 +340,10 @@ class ModuleWriter {
         body_.push_back(Where(in));
         body_.push_back("! --- sensor skill: " + name + " (external controller, see skills/" + name + ".scxml) ---");
         body_.push_back(proc + ";");
+        if (!in.id.empty()) {
+          body_.push_back("! the external controller leaves the state the skill ended in in " + EndVar(in.id));
+          ends_.insert(EndVar(in.id));
+        }
         const bool second = in.arm2 == arm_;
         std::ostringstream s;
         s << "  ! sensor skill " << name << " (" << RelativePath(in.skill_file, p_.folder) << "): runs on the external\n"
@@ -341,6 +376,9 @@ class ModuleWriter {
   std::set<std::string> targets_, speeds_, procs_set_;
   std::vector<const FixtureSpec*> wobjs_;
   int override_ = 100;
+  std::vector<RunCondition> open_;  // of the IF being written (empty: none)
+  size_t open_at_ = 0;              // its first line in body_
+  std::set<std::string> ends_;      // end-state variables the module uses
   int joint_targets_ = 0;
 };
 

@@ -10,11 +10,7 @@
 
 namespace fc::codegen {
 
-struct Binding {
-  bool is_tool = false;   // <bind tool=...> (else frame=)
-  std::string id;         // the skill's frame or tool id
-  std::string to;         // the station frame or tool
-};
+using Binding = SkillBinding;
 
 struct SkillInstance {
   const Instruction* instruction = nullptr;  // kind kSkill, in the project's program
@@ -22,10 +18,8 @@ struct SkillInstance {
   std::vector<Binding> bindings;
 };
 
-// Every kSkill instruction in program order, those in parallel blocks' sequences included.
-// Bindings are read back from the project file (Instruction keeps only their result), from
-// the <skill> elements wherever instructions stand (<program>, <task>, <sequence>); a skill
-// whose element cannot be found has none.
+// Every kSkill instruction in program order, those in parallel blocks' sequences (and in
+// <if>s) included, with the bindings its <skill> element gave.
 std::vector<SkillInstance> CollectSkills(const Project& project);
 
 // The instance of instruction `in` (nullptr when it is not one of them).

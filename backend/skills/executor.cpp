@@ -73,6 +73,15 @@ class Run {
   enum class Poll { kRunning, kDone, kFailed };
   Poll PollNative(const Instruction& in, double t_start);
   std::map<int, std::string> coupling_error_;  // per arm: why its last <couple> did not lock
+  std::map<std::string, std::string> skill_end_;  // skill id -> the state it ended in
+  // Whether the <if>s round an instruction hold (a skill skipped or not yet run ended in none).
+  bool Holds(const Instruction& in) const {
+    for (const RunCondition& c : in.conditions) {
+      const auto it = skill_end_.find(c.skill_id);
+      if (it == skill_end_.end() || it->second != c.state) return false;
+    }
+    return true;
+  }
   // The step's fired_by when PollNative failed it.
   static const char* FailedNativeReason(const Instruction& in) {
     return in.kind == Instruction::Kind::kCouple ? "tool out of capture" : "gripper closed on nothing";
@@ -527,6 +536,8 @@ bool Run::FollowTransition(const StateMachine& sm, const TransitionCheck& c, int
   if (c.result != TransitionCheck::Result::kDone) {
     Fail("skill " + sm.name + ": " + c.reason);
     *ok = false;
+  } else if (!task_->id.empty()) {
+    skill_end_[task_->id] = sm.states[*state].name;  // for the <if>s that name it
   }
   return false;
 }
@@ -798,6 +809,7 @@ bool Run::Parallel(const Instruction& par) {
         *all_done &= b.done;
         continue;
       }
+      while (b.next < b.seq->size() && !Holds((*b.seq)[b.next])) ++b.next;
       if (b.next == b.seq->size()) {
         b.done = true;
         continue;
@@ -955,6 +967,7 @@ RunResult Run::Execute() {
   try {
     data_.Start();
     for (const Instruction& in : p_.program) {
+      if (!Holds(in)) continue;
       const bool ok = in.kind == Instruction::Kind::kParallel ? Parallel(in)
                       : in.kind != Instruction::Kind::kSkill  ? Native(in)
                       : in.skill->two_arm()                   ? TwoArmSkill(in)

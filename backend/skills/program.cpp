@@ -74,7 +74,6 @@ Project LoadProject(const std::string& path_in) {
 
   const std::vector<Element> progs = root.Children("program");
   if (progs.size() != 1) root.Fail("program", "exactly one <program> is required");
-  progs[0].AllowChildren({"movej", "movel", "grip", "release", "couple", "uncouple", "wait", "skill", "parallel", "task"});
   auto parse = [&](const Element& e) {
     const std::string kind = e.Name();
     Instruction in;
@@ -172,9 +171,10 @@ Project LoadProject(const std::string& path_in) {
       if (in.duration < 0) e.Fail("@duration", "must be >= 0");
       in.label = "wait";
     } else {
-      e.AllowAttributes({"arm", "arm2", "file", "sensor", "grasp_truth"});
+      e.AllowAttributes({"arm", "arm2", "file", "sensor", "grasp_truth", "id"});
       e.AllowChildren({"bind"});
       in.kind = Instruction::Kind::kSkill;
+      in.id = e.String("id", "");
       in.arm = e.String("arm");
       CheckArm(S, e, in.arm);
       in.sensor = e.String("sensor");
@@ -224,6 +224,7 @@ Project LoadProject(const std::string& path_in) {
         b.AllowAttributes({"frame", "tool", "to"});
         const std::string to = b.String("to");
         if (b.Has("frame") == b.Has("tool")) b.Fail("", "bind needs exactly one of frame= or tool=");
+        in.bindings.push_back({b.Has("tool"), b.String(b.Has("tool") ? "tool" : "frame"), to});
         if (b.Has("frame")) {
           CheckFrame(S, b, "to", to);
           bool used = sm->BindFrame(b.String("frame"), FrameInRobotBase(S, in.arm, to),
@@ -274,62 +275,111 @@ Project LoadProject(const std::string& path_in) {
     }
     return name;
   };
-  std::function<void(const Element&, const std::string&)> top;
-  top = [&](const Element& e, const std::string& task) {
+  // Where instructions stand: <program>, <task>, <sequence> and <if>. Native instructions,
+  // skills and <if> everywhere; <parallel> outside sequences; <task> outside tasks.
+  auto allowed = [](bool in_sequence, bool in_task) {
+    std::vector<const char*> v = {"movej", "movel", "grip", "release", "couple", "uncouple", "wait", "skill", "if"};
+    if (!in_sequence) v.push_back("parallel");
+    if (!in_task) v.push_back("task");
+    return v;
+  };
+  // Skills with an id: where each was given (ids are unique in the program), and which an
+  // <if> may name: those before it, outside parallel blocks or earlier in its own sequence
+  // (another arm's sequence may not have run its skill yet).
+  std::map<std::string, int> id_line;
+  std::map<std::string, const StateMachine*> visible;
+  struct Context {
+    std::string task;
+    std::vector<RunCondition> conditions;
+    std::string sequence_arm;  // "" outside parallel blocks
+  };
+  std::function<void(const Element&, const Context&, std::vector<Instruction>*)> walk;
+  walk = [&](const Element& e, const Context& ctx, std::vector<Instruction>* out) {
+    const bool in_sequence = !ctx.sequence_arm.empty();
     if (e.Name() == "task") {
-      const std::string name = task_name(e);
-      e.AllowChildren({"movej", "movel", "grip", "release", "couple", "uncouple", "wait", "skill", "parallel"});
-      for (const Element& c : e.Children()) top(c, name);
+      Context c = ctx;
+      c.task = task_name(e);
+      e.AllowChildren(allowed(in_sequence, true));
+      for (const Element& x : e.Children()) walk(x, c, out);
+      return;
+    }
+    if (e.Name() == "if") {
+      e.AllowAttributes({"skill", "ended_in"});
+      e.AllowChildren(allowed(in_sequence, !ctx.task.empty()));
+      RunCondition rc{e.String("skill"), e.String("ended_in")};
+      const auto it = visible.find(rc.skill_id);
+      if (it == visible.end())
+        e.Fail("@skill", id_line.count(rc.skill_id)
+                             ? "skill '" + rc.skill_id + "' (line " + std::to_string(id_line[rc.skill_id]) +
+                                   ") runs in another arm's sequence of this parallel block: it may not have ended here"
+                             : "no skill with id '" + rc.skill_id + "' runs before this <if>");
+      const StateMachine& sm = *it->second;
+      const int st = sm.FindState(rc.state);
+      if (st < 0) e.Fail("@ended_in", "skill '" + rc.skill_id + "' (" + sm.name + ") has no state '" + rc.state + "'");
+      bool ends = false;
+      for (const Transition& t : sm.states[st].transitions) ends |= t.target == "done";
+      if (!ends) e.Fail("@ended_in", "state '" + rc.state + "' of " + sm.name + " never ends the skill (no transition to done)");
+      if (e.Children().empty()) e.Fail("", "an <if> needs instructions");
+      Context c = ctx;
+      c.conditions.push_back(rc);
+      for (const Element& x : e.Children()) walk(x, c, out);
       return;
     }
     if (e.Name() != "parallel") {
       Instruction in = parse(e);
-      in.task = task;
-      p.program.push_back(std::move(in));
+      if (in_sequence) {
+        if (in.kind == Instruction::Kind::kWait) in.arm = ctx.sequence_arm;
+        if (in.arm != ctx.sequence_arm) e.Fail("@arm", "is " + in.arm + " in the sequence of " + ctx.sequence_arm);
+        // a one-arm skill runs in its arm's sequence; a two-arm skill drives both arms
+        if (in.kind == Instruction::Kind::kSkill && in.skill->two_arm())
+          e.Fail("@arm2", "a two-arm skill cannot run in one arm's sequence");
+      }
+      if (!in.id.empty()) {
+        if (id_line.count(in.id))
+          e.Fail("@id", "skill id '" + in.id + "' is already given at line " + std::to_string(id_line[in.id]));
+        id_line[in.id] = in.line;
+        visible[in.id] = in.skill.get();
+      }
+      in.task = ctx.task;
+      in.conditions = ctx.conditions;
+      out->push_back(std::move(in));
       return;
     }
-    // Arms working at the same time (thesis 3.3): one sequence of native instructions per arm.
+    // Arms working at the same time (thesis 3.3): one sequence of native instructions and
+    // one-arm skills per arm.
     e.AllowAttributes({});
     e.AllowChildren({"sequence"});
     Instruction par;
     par.kind = Instruction::Kind::kParallel;
     par.line = e.line();
     par.label = "parallel";
-    par.task = task;
+    par.task = ctx.task;
+    par.conditions = ctx.conditions;
     std::vector<std::string> arms;
+    const std::map<std::string, const StateMachine*> before = visible;
+    std::map<std::string, const StateMachine*> after = visible;
     for (const Element& q : e.Children("sequence")) {
       q.AllowAttributes({"arm"});
-      q.AllowChildren({"movej", "movel", "grip", "release", "couple", "uncouple", "wait", "skill", "task"});
+      q.AllowChildren(allowed(true, !ctx.task.empty()));
       const std::string arm = q.String("arm");
       CheckArm(S, q, arm);
       for (const std::string& other : arms)
         if (other == arm) q.Fail("@arm", "two sequences for " + arm);
       arms.push_back(arm);
+      visible = before;
+      Context c = ctx;
+      c.sequence_arm = arm;
       std::vector<Instruction> seq;
-      std::function<void(const Element&, const std::string&)> native;
-      native = [&](const Element& c, const std::string& t) {
-        if (c.Name() == "task") {
-          const std::string name = task_name(c);
-          c.AllowChildren({"movej", "movel", "grip", "release", "couple", "uncouple", "wait", "skill"});
-          for (const Element& cc : c.Children()) native(cc, name);
-          return;
-        }
-        Instruction in = parse(c);
-        if (in.kind == Instruction::Kind::kWait) in.arm = arm;
-        if (in.arm != arm) c.Fail("@arm", "is " + in.arm + " in the sequence of " + arm);
-        // a one-arm skill runs in its arm's sequence; a two-arm skill drives both arms
-        if (in.kind == Instruction::Kind::kSkill && in.skill->two_arm())
-          c.Fail("@arm2", "a two-arm skill cannot run in one arm's sequence");
-        in.task = t;
-        seq.push_back(std::move(in));
-      };
-      for (const Element& c : q.Children()) native(c, task);
+      for (const Element& x : q.Children()) walk(x, c, &seq);
+      after.insert(visible.begin(), visible.end());
       par.branches.push_back(std::move(seq));
     }
+    visible = after;
     if (par.branches.size() < 2) e.Fail("sequence", "a <parallel> needs sequences for two arms");
-    p.program.push_back(std::move(par));
+    out->push_back(std::move(par));
   };
-  for (const Element& e : progs[0].Children()) top(e, "");
+  progs[0].AllowChildren(allowed(false, false));
+  for (const Element& e : progs[0].Children()) walk(e, Context{}, &p.program);
   for (const Element& s : root.Children("success")) {
     s.AllowChildren({"pose"});
     for (const Element& e : s.Children("pose")) {

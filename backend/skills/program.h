@@ -14,6 +14,22 @@ namespace fc {
 
 inline constexpr int kProjectFormatVersion = 1;
 
+// <if skill="ID" ended_in="STATE">: what it holds runs only when the skill with that id ended
+// in that state (thesis 3.3: the case is turned before it goes into its pocket when the
+// orientation check found it the other way round). Several: every one must hold.
+struct RunCondition {
+  std::string skill_id;
+  std::string state;
+  bool operator==(const RunCondition& o) const { return skill_id == o.skill_id && state == o.state; }
+};
+
+// A skill's <bind frame|tool="id" to="station name"> as written (the generated files name it).
+struct SkillBinding {
+  bool is_tool = false;   // <bind tool=...> (else frame=)
+  std::string id;         // the skill's frame or tool id
+  std::string to;         // the station frame or tool
+};
+
 struct Instruction {
   enum class Kind { kMoveJ, kMoveL, kGrip, kRelease, kCouple, kUncouple, kWait, kSkill, kParallel };
   Kind kind = Kind::kWait;
@@ -35,12 +51,15 @@ struct Instruction {
   std::vector<std::string> couplers;  // Couple, Uncouple: station couplers (a tool change)
   double duration = 0.0;           // Wait; Couple, Uncouple: the longest lock_time [s]
   std::string skill_file;          // Skill: the SkillSpecification it came from
+  std::string id;                  // Skill: the id an <if skill="..."> names, or ""
+  std::vector<SkillBinding> bindings;  // Skill: its <bind>s in file order
   std::string sensor;              // Skill: the F/T sensor whose wrench the chain uses
   std::shared_ptr<const StateMachine> skill;  // Skill: generated state machine (bound)
   std::string grasp_truth;         // Skill: a frame on the held part where the skill's f2
                                    // really is (reports compare grasp estimates with it)
   std::string label;               // shown in logs: "movel grasp_box", "skill box_in_fixture"
   std::string task;                // the <task> it is part of ("Pick yellow box"), or ""
+  std::vector<RunCondition> conditions;  // of the <if>s round it; skipped unless all hold
   std::vector<std::vector<Instruction>> branches;  // Parallel: one sequence per arm (native
                                                    // instructions and one-arm skills)
   int line = 0;

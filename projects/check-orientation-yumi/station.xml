@@ -53,7 +53,16 @@
   <frame name="case_over_plate_high" attached_to="case_over_plate" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
   <!-- f1 of the check: the plate's top, plate axes -->
   <frame name="plate_top" attached_to="check_plate" xyz="0 0 0.01" rpy_deg="0 0 0"/>
+  <!-- after the check the case is set back where it was put down, 1 mm over its seat, the
+       right way round: as it is (peg-at-max), or turned 180 degrees about its middle
+       (peg-at-min: the gripper, 38 mm from the middle, goes round to the other side) -->
+  <frame name="case_back_on_plate" attached_to="check_plate" xyz="0 0.038 0.0485" rpy_deg="180 0 0"/>
+  <frame name="case_turned_on_plate" attached_to="check_plate" xyz="0 -0.038 0.0485" rpy_deg="180 0 180"/>
+  <frame name="case_turned_over_plate_high" attached_to="case_turned_on_plate" xyz="0 0 -0.055" rpy_deg="0 0 0"/>
   <frame name="case_centre" attached_to="yellow_case" xyz="0 0 0" rpy_deg="0 0 0"/>
+  <!-- the peg, and where it is when the case lies the right way round on the plate -->
+  <frame name="case_peg" attached_to="yellow_case" xyz="0.015 0.045 -0.0115" rpy_deg="0 0 0"/>
+  <frame name="peg_on_plate" attached_to="check_plate" xyz="0.015 0.045 0.0085" rpy_deg="0 0 0"/>
   <frame name="retract_left" attached_to="world" xyz="0.3 0.2 0.15" rpy_deg="180 0 0"/>
 
   <tool name="gripper_left" robot="yumi" arm="left" xyz="0 0 0.1132" rpy_deg="0 0 0"/>

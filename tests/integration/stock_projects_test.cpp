@@ -294,20 +294,32 @@ TEST(ShieldcanTest, TrialsSucceedMostlyAndFailTheThesisWays) {
 }
 
 
-std::string LoadError(const std::string& from, const std::string& to) {
+// A copy of stock project `project` in a temporary folder, each `from` in its project.xml
+// replaced by its `to`.
+std::string ModifiedProject(const std::string& project,
+                            const std::vector<std::pair<std::string, std::string>>& edits) {
   namespace fs = std::filesystem;
-  const fs::path src = kProjects + "dual-arm-lift-yumi";
-  const fs::path dir = fs::temp_directory_path() / ("fc-parallel-" + std::to_string(std::hash<std::string>()(to)));
+  std::string key = project;
+  for (const auto& [from, to] : edits) key += from + to;
+  const fs::path dir = fs::temp_directory_path() / ("fc-edit-" + std::to_string(std::hash<std::string>()(key)));
   fs::remove_all(dir);
-  fs::copy(src, dir, fs::copy_options::recursive);
+  fs::copy(kProjects + project, dir, fs::copy_options::recursive);
   std::ifstream in(dir / "project.xml");
   std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const size_t p = xml.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  xml.replace(p, from.size(), to);
+  for (const auto& [from, to] : edits) {
+    const size_t p = xml.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    if (p != std::string::npos) xml.replace(p, from.size(), to);
+  }
   std::ofstream(dir / "project.xml") << xml;
+  return dir.string();
+}
+
+// The error loading `project` with `from` replaced by `to` ("" when it loads).
+std::string LoadError(const std::string& from, const std::string& to,
+                      const std::string& project = "dual-arm-lift-yumi") {
   try {
-    LoadProject(dir.string());
+    LoadProject(ModifiedProject(project, {{from, to}}));
   } catch (const InputError& e) {
     return e.what();
   }
@@ -844,9 +856,67 @@ TEST(CheckOrientationTest, TheSlideTellsWhichWayRoundTheCaseLies) {
     (at_max ? as_drawn : turned)++;
     EXPECT_EQ(StepCount(r, "peg-at-max"), at_max ? 1 : 0) << "seed " << seed;
     EXPECT_EQ(StepCount(r, "peg-at-min"), at_max ? 0 : 1) << "seed " << seed;
+    // the program's <if>s on that state: one put-down or the other, never both; success
+    // (the peg where it belongs) says the case ends the right way round either way
+    EXPECT_EQ(StepCount(r, "movel case_back_on_plate"), at_max ? 1 : 0) << "seed " << seed;
+    EXPECT_EQ(StepCount(r, "movel case_turned_on_plate"), at_max ? 0 : 1) << "seed " << seed;
+    EXPECT_EQ(StepCount(r, "release"), 1) << "seed " << seed;
   }
   EXPECT_GT(turned, 0);
   EXPECT_GT(as_drawn, 0);
+}
+
+TEST(CheckOrientationTest, WithoutTheTurnATurnedCaseFailsTheCriterion) {
+  // The same program with the turn's branch putting the case back unturned: a case that lay
+  // turned ends with its peg in the other corner, about 10 cm from where it belongs.
+  const Project p = LoadProject(ModifiedProject(
+      "check-orientation-yumi", {{"target=\"case_turned_over_plate_high\"", "target=\"case_over_plate_high\""},
+                                 {"target=\"case_turned_on_plate\"", "target=\"case_back_on_plate\""}}));
+  const auto cell = SimCell::Create(p.station);
+  RunOptions o;
+  o.seed = 1;  // turned (TheSlideTellsWhichWayRoundTheCaseLies)
+  const RunResult r = RunProject(p, cell, o);
+  ASSERT_EQ(StepCount(r, "peg-at-min"), 1);
+  EXPECT_FALSE(r.success);
+  ASSERT_EQ(r.criteria.size(), 1u);
+  EXPECT_GT(r.criteria[0].position_error, 0.08) << r.outcome;
+}
+
+TEST(ProgramIfTest, BadConditionsNameFileLineAndField) {
+  const std::string co = "check-orientation-yumi";
+  const std::string unknown =
+      LoadError("<if skill=\"orientation\" ended_in=\"peg-at-max\">", "<if skill=\"orient\" ended_in=\"peg-at-max\">", co);
+  EXPECT_NE(unknown.find("project.xml:22: project/program/if/@skill: no skill with id 'orient' runs before this <if>"),
+            std::string::npos) << unknown;
+  const std::string state =
+      LoadError("ended_in=\"peg-at-max\"", "ended_in=\"peg-at-mid\"", co);
+  EXPECT_NE(state.find("project.xml:22: project/program/if/@ended_in: skill 'orientation' (check_orientation) has no "
+                       "state 'peg-at-mid'"), std::string::npos) << state;
+  const std::string not_end = LoadError("ended_in=\"peg-at-max\"", "ended_in=\"slide\"", co);
+  EXPECT_NE(not_end.find("@ended_in: state 'slide' of check_orientation never ends the skill (no transition to done)"),
+            std::string::npos) << not_end;
+  // an <if> before its skill
+  const std::string before = LoadError("<skill id=\"orientation\"",
+                                       "<if skill=\"orientation\" ended_in=\"peg-at-max\"><wait duration=\"0.1\"/></if>"
+                                       "<skill id=\"orientation\"", co);
+  EXPECT_NE(before.find("no skill with id 'orientation' runs before this <if>"), std::string::npos) << before;
+  const std::string empty = LoadError("<release arm=\"yumi/left\"/>",
+                                      "<if skill=\"orientation\" ended_in=\"peg-at-max\"></if><release arm=\"yumi/left\"/>", co);
+  EXPECT_NE(empty.find("project/program/if: an <if> needs instructions"), std::string::npos) << empty;
+  // ids are unique; another arm's sequence of the same parallel block may not have run its skill
+  const std::string skill =
+      "<skill id=\"orientation\" arm=\"yumi/left\" file=\"skills/check_orientation.xml\" sensor=\"table_ft\">"
+      "<bind frame=\"f1\" to=\"plate_top\"/><bind tool=\"tcp\" to=\"gripper_left\"/></skill>";
+  const std::string twice = LoadError("<release arm=\"yumi/left\"/>", skill + "<release arm=\"yumi/left\"/>", co);
+  EXPECT_NE(twice.find("skill/@id: skill id 'orientation' is already given at line 17"), std::string::npos) << twice;
+  const std::string other_arm = LoadError(
+      "<release arm=\"yumi/left\"/>",
+      "<parallel><sequence arm=\"yumi/left\">" + std::string(skill).replace(skill.find("orientation"), 11, "again") +
+          "</sequence><sequence arm=\"yumi/right\"><if skill=\"again\" ended_in=\"peg-at-max\"><wait duration=\"0.1\"/>"
+          "</if></sequence></parallel><release arm=\"yumi/left\"/>",
+      co);
+  EXPECT_NE(other_arm.find("project/program/parallel/sequence/if/@skill: skill 'again' (line "), std::string::npos) << other_arm;
+  EXPECT_NE(other_arm.find("runs in another arm's sequence of this parallel block"), std::string::npos) << other_arm;
 }
 
 

@@ -139,5 +139,32 @@ TEST(CodegenRapid, ToolChangesSetTheLockOutputsAndWaitTheLockTime) {
   EXPECT_NE(l.find("MoveL p_tool_stand_seat, v50_r60, fine, t_gripper_left_long\\WObj:=wobj_tool_stand;"), std::string::npos) << l;
 }
 
+TEST(CodegenRapid, AnIfOnASkillsEndStateIsAnIfOnItsEndVariable) {
+  // check-orientation-yumi: the orientation check's end state picks one of two put-downs
+  const Project p = LoadProject(test::StockProject("check-orientation-yumi"));
+  const std::vector<RapidModule> m = WriteRapidModules(p, CollectSkills(p));
+  ASSERT_EQ(m.size(), 1u);
+  const std::string& l = m[0].text;
+  EXPECT_EQ(Count(l, "PERS string end_orientation := \"\";"), 1) << l;
+  EXPECT_EQ(Count(l, "Skill_check_orientation;\n    ! the external controller leaves the state the skill "
+                     "ended in in end_orientation"), 1) << l;
+  // two IF blocks, the moves inside them indented, each closed before the next
+  const size_t max = l.find("IF end_orientation = \"peg-at-max\" THEN\n      ! project.xml:");
+  const size_t min = l.find("IF end_orientation = \"peg-at-min\" THEN\n      ! project.xml:");
+  ASSERT_NE(max, std::string::npos) << l;
+  ASSERT_NE(min, std::string::npos) << l;
+  EXPECT_LT(max, min);
+  EXPECT_EQ(Count(l, "\n    ENDIF\n"), 2) << l;
+  EXPECT_LT(l.find("ENDIF"), min);
+  EXPECT_NE(l.find("      MoveL p_case_turned_on_plate, v50_r60, fine, t_gripper_left\\WObj:=wobj_check_plate;"),
+            std::string::npos) << l;
+  // the release after them runs either way: outside both
+  EXPECT_LT(l.rfind("ENDIF"), l.rfind("SetDO do_grip_"));
+  // a VelSet inside an IF may not have run: the first move after one sets the speed again
+  EXPECT_EQ(Count(l, "\n    IF "), 2);
+  EXPECT_NE(l.find("    ENDIF\n    ! project.xml:32 release\n    g_GripOut;\n    ! project.xml:33 movel retract_left\n"
+                   "    VelSet 100, 5000;\n"), std::string::npos) << l;
+}
+
 }  // namespace
 }  // namespace fc::codegen

@@ -4,7 +4,8 @@
      the external iTaSC controller at 250 Hz between a <handover> in and a <handover> out.
      Poses: xyz [m] and quat_wxyz (w >= 0) of `of` in `in` (world, or the robot base);
      movej speed: fraction of the joint speed limits; movel speed m/s; skill values in
-     the unit each names. Nominal poses: parts at their nominal places. -->
+     the unit each names. Nominal poses: parts at their nominal places. An instruction
+     with if="<skill id>=<state>" runs only when that skill ended in that state. -->
 <program version="1" project="snapfit-yumi" source="project.xml" station="station.xml">
     <robot name="yumi" xyz="0 0 0" quat_wxyz="1 0 0 0"/>
     <tool name="gripper_left" arm="yumi/left" xyz="0 0 0.1132" quat_wxyz="1 0 0 0"/>

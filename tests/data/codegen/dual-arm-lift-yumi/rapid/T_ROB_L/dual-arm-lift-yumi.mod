@@ -9,7 +9,8 @@ MODULE dual_arm_lift_yumi
   ! links beyond the flange (inertia 0), else 0.1 kg at the TCP. MoveJ: vmax scaled by
   ! VelSet to the joint speed fraction; MoveL: v<mm/s>_r<deg/s> unless predefined. fine
   ! zones: the executor's moves end at rest. A tool changer's lock: the digital output
-  ! do_<coupler>, then its lock time. See README.md, Code generation.
+  ! do_<coupler>, then its lock time. The project's <if>s: IF on end_<skill id>, the state
+  ! that skill ended in. See README.md, Code generation.
 
   PERS tooldata t_gripper_left := [TRUE,[[0,0,113.2],[1,0,0,0]],[0.23,[0,0,52.757],[1,0,0,0],0,0,0]];
   CONST speeddata v100_r60 := [100,60,5000,1000];
