@@ -329,7 +329,8 @@ std::vector<SkillRecord> SkillLibrary::SearchText(const std::string& query) {
   try {
     return Query(std::string("JOIN skills_fts f ON f.rowid = s.id WHERE skills_fts MATCH ?1 AND ") +
                      kLatest,
-                 [&](sql::Statement& s) { s.Bind(1, query); }, "ORDER BY bm25(skills_fts), s.name");
+                 // best first; a match in the name weighs ten in the description or parameters
+                 [&](sql::Statement& s) { s.Bind(1, query); }, "ORDER BY bm25(skills_fts, 10.0, 1.0, 1.0), s.name");
   } catch (const InputError&) {
     // SQLite's own message of the failed step: "fts5: syntax error near ...",
     // "unterminated string", "unknown special query: ...".

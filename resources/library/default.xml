@@ -395,6 +395,69 @@
 ]]></specification>
     <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-20T07:00:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
   </skill>
+  <skill name="peg_in_hole" version="3" matings="peg_in_hole">
+    <description>Peg-in-hole with a tilted approach (thesis 3.3, Fig. 3.15, the red button into the yellow case): contact with the surface, slide until the tilted peg drops into the hole, turn upright toward a target quaternion with light forces keeping the contacts, push to the bottom; version 2: a contact force short of the bottom (12 mm below the mouth) fails the skill there, "the button stuck in the hole's mouth" (version 1 ended the skill as if inserted); version 3: x is held on the hole's centre line (position 0 in f1) through the search and the turn upright, where version 2 held it where the native move had left it, up to 0.35 mm off, more than the play (4 in 30 estop runs jammed or slid past the hole). Used by projects/peg-in-hole-yumi, projects/estop-red-button and projects/estop.</description>
+    <requires robots="yumi" arms="1" grippers="parallel" force_sensing="ft_table" fixture="true"/>
+    <parameter name="z_search_speed" type="double" unit="mm/s" default="-8" min="-30" max="-1" visibility="basic" description="search speed onto the surface" at="state[z-search]/velocity[z]/@value"/>
+    <parameter name="y_search_speed" type="double" unit="mm/s" default="4" min="1" max="20" visibility="basic" description="slide speed toward the hole" at="state[y-search]/velocity[y]/@value"/>
+    <parameter name="insert_threshold" type="double" unit="N" default="5" min="1" max="20" visibility="basic" description="force at the hole bottom that ends the insertion" at="state[insert]/transition[1]/all/force[z]/@ge state[insert]/transition[2]/force[z]/@ge"/>
+    <parameter name="upright_speed" type="double" unit="rad/s" default="0.3" min="0.05" max="1" visibility="expert" description="largest turning speed toward upright" at="state[upright]/orientation/@w_max"/>
+    <parameter name="inserted_depth" type="double" unit="mm" default="-12" min="-50" max="-1" visibility="expert" description="depth below the hole's mouth (f1 z) at which the contact force means the bottom; shallower it means the button stuck in the mouth" at="state[insert]/transition[1]/all/position[z]/@le"/>
+    <specification format="forcecell_skill"><![CDATA[<?xml version="1.0"?>
+<!-- Tilted peg-in-hole (thesis 3.3, the red button). f1: the hole's centre at the surface,
+     f2: the centre of the button's bottom face. The button starts tilted 10 degrees about x
+     with its +y bottom edge lowest, over the hole's +y half. Contact with the surface, a
+     slide in +y until the button drops into the hole and meets its +y wall, then the three
+     rotations turn together back to upright (a quaternion target) while light forces keep
+     the contacts, and the button is pushed to the bottom. Until the push, x is held on the
+     hole's centre line (f1 x = 0): the native move to the start ends up to 0.35 mm off in x
+     (its joints' friction), more than the 0.3 mm of play. Forces: robot side, in f1. -->
+<skill version="1" name="peg_in_hole" force_limit="30">
+  <description>Insert a square peg with 0.3 mm of play by a tilted approach.</description>
+  <frame id="f1" xyz="0.38 0.05 0.05" rpy_deg="0 0 0"/>
+  <tool id="bottom" xyz="0 0 0.1607" rpy_deg="180 0 0"/>
+  <impedance id="press" M="10" D="300"/>
+  <impedance id="side" M="10" D="400"/>
+
+  <state id="z-search" frame="f1" tool="bottom" timeout="3">
+    <velocity dir="z" value="-8" unit="mm/s"/>
+    <position dir="x" value="0" unit="mm"/>
+    <transition to="y-search"><force dir="z" ge="2" unit="N"/></transition>
+  </state>
+  <state id="y-search" frame="f1" tool="bottom" timeout="3">
+    <velocity dir="y" value="4" unit="mm/s"/>
+    <position dir="x" value="0" unit="mm"/>
+    <force dir="z" value="2" unit="N" impedance="press"/>
+    <transition to="upright"><force dir="y" le="-2" unit="N"/></transition>
+  </state>
+  <state id="upright" frame="f1" tool="bottom" timeout="3">
+    <orientation quat_wxyz="1 0 0 0" w_max="0.3"/>
+    <force dir="z" value="2" unit="N" impedance="press"/>
+    <force dir="y" value="-1" unit="N" impedance="side"/>
+    <position dir="x" value="0" unit="mm"/>
+    <transition to="insert">
+      <all>
+        <position dir="rx" ge="-0.5" unit="deg"/><position dir="rx" le="0.5" unit="deg"/>
+      </all>
+    </transition>
+  </state>
+  <!-- the bottom reached (the stock holes are 15 mm deep), or the button stuck in the hole's
+       mouth: the run fails here, naming it, not later where the button is missing -->
+  <state id="insert" frame="f1" tool="bottom" timeout="4">
+    <velocity dir="z" value="-10" unit="mm/s"/>
+    <force dir="x" value="0" unit="N" impedance="side"/>
+    <force dir="y" value="0" unit="N" impedance="side"/>
+    <transition to="relax"><all><force dir="z" ge="5" unit="N"/><position dir="z" le="-12" unit="mm"/></all></transition>
+    <transition to="fail" reason="the button stuck in the hole's mouth"><force dir="z" ge="5" unit="N"/></transition>
+  </state>
+  <state id="relax" frame="f1" tool="bottom" timeout="1">
+    <force dir="z" value="0.5" unit="N" impedance="press"/>
+    <transition to="done"><time ge="0.15" unit="s"/></transition>
+  </state>
+</skill>
+]]></specification>
+    <provenance author="forcecell stock library (Stolt 2015, thesis ch. 3-4)" created="2026-12-20T08:00:00Z" runs="0" successes="0" mean_cycle_time_s="0" last_run=""/>
+  </skill>
   <skill name="screw_nut" version="1" matings="screw">
     <description>Screw a nut onto a thread with two arms (thesis 3.3, Fig. 3.14), forces estimated from the motor torques: put it on by a search along the thread, retried from shifted positions when it lands on the bolt's end; centre it; screw half a turn per grip (YuMi's joint 7 turns +-168.5 degrees), release, turn back, grip again; a side force from the third revolution on, or four revolutions, end it, an earlier side force is a bad grip (release, move apart, grip again). Runs in projects/screw-nut-yumi.</description>
     <requires robots="yumi" arms="2" grippers="parallel" force_sensing="estimated ft_wrist" fixture="false"/>

@@ -4,7 +4,9 @@
      with its +y bottom edge lowest, over the hole's +y half. Contact with the surface, a
      slide in +y until the button drops into the hole and meets its +y wall, then the three
      rotations turn together back to upright (a quaternion target) while light forces keep
-     the contacts, and the button is pushed to the bottom. Forces: robot side, in f1. -->
+     the contacts, and the button is pushed to the bottom. Until the push, x is held on the
+     hole's centre line (f1 x = 0): the native move to the start ends up to 0.35 mm off in x
+     (its joints' friction), more than the 0.3 mm of play. Forces: robot side, in f1. -->
 <skill version="1" name="peg_in_hole" force_limit="30">
   <description>Insert a square peg with 0.3 mm of play by a tilted approach.</description>
   <frame id="f1" xyz="0.38 0.05 0.05" rpy_deg="0 0 0"/>
@@ -14,10 +16,12 @@
 
   <state id="z-search" frame="f1" tool="bottom" timeout="3">
     <velocity dir="z" value="-8" unit="mm/s"/>
+    <position dir="x" value="0" unit="mm"/>
     <transition to="y-search"><force dir="z" ge="2" unit="N"/></transition>
   </state>
   <state id="y-search" frame="f1" tool="bottom" timeout="3">
     <velocity dir="y" value="4" unit="mm/s"/>
+    <position dir="x" value="0" unit="mm"/>
     <force dir="z" value="2" unit="N" impedance="press"/>
     <transition to="upright"><force dir="y" le="-2" unit="N"/></transition>
   </state>
@@ -25,7 +29,7 @@
     <orientation quat_wxyz="1 0 0 0" w_max="0.3"/>
     <force dir="z" value="2" unit="N" impedance="press"/>
     <force dir="y" value="-1" unit="N" impedance="side"/>
-    <force dir="x" value="0" unit="N" impedance="side"/>
+    <position dir="x" value="0" unit="mm"/>
     <transition to="insert">
       <all>
         <position dir="rx" ge="-0.5" unit="deg"/><position dir="rx" le="0.5" unit="deg"/>
