@@ -914,20 +914,24 @@ RunResult Run::Execute() {
   // Part poses drawn from their uncertainty with the run's seed (separate stream).
   std::mt19937_64 part_rng(o_.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Isometry3> X_WP;
   for (const PartSpec& part : p_.station.spec.parts) {
-    Isometry3 X = part.X_WP;
-    if (o_.randomize_parts) {
-      const Vector3 dp(u(part_rng) * part.uncertainty.xyz.x(), u(part_rng) * part.uncertainty.xyz.y(),
-                       u(part_rng) * part.uncertainty.xyz.z());
-      const Vector3 dr(u(part_rng) * part.uncertainty.rpy.x(), u(part_rng) * part.uncertainty.rpy.y(),
-                       u(part_rng) * part.uncertainty.rpy.z());
-      X = part.X_WP * XyzRpy(dp, dr);
-      // Either way round (drawn only for parts that may be: other draws stay as they were).
-      if (part.uncertainty.flip_z && u(part_rng) < 0.0)
-        X = X * Isometry3(Eigen::AngleAxisd(M_PI, Vector3::UnitZ()));
-    }
-    data_.SetPartPose(part.name, X);
-    result_.initial_part_poses.emplace_back(part.name, X);
+    X_WP.push_back(part.X_WP);
+    if (!o_.randomize_parts) continue;
+    const Vector3 dp(u(part_rng) * part.uncertainty.xyz.x(), u(part_rng) * part.uncertainty.xyz.y(),
+                     u(part_rng) * part.uncertainty.xyz.z());
+    const Vector3 dr(u(part_rng) * part.uncertainty.rpy.x(), u(part_rng) * part.uncertainty.rpy.y(),
+                     u(part_rng) * part.uncertainty.rpy.z());
+    X_WP.back() = part.X_WP * XyzRpy(dp, dr);
+  }
+  // Either way round: drawn after every part's pose, only for the parts that may be, so
+  // the other draws stay what they were without it.
+  for (size_t i = 0; i < X_WP.size(); ++i)
+    if (o_.randomize_parts && p_.station.spec.parts[i].uncertainty.flip_z && u(part_rng) < 0.0)
+      X_WP[i] = X_WP[i] * Isometry3(Eigen::AngleAxisd(M_PI, Vector3::UnitZ()));
+  for (size_t i = 0; i < X_WP.size(); ++i) {
+    data_.SetPartPose(p_.station.spec.parts[i].name, X_WP[i]);
+    result_.initial_part_poses.emplace_back(p_.station.spec.parts[i].name, X_WP[i]);
   }
   // Fixtures with a pose uncertainty (e.g. a box clamped in a fixture) are drawn after the
   // parts, from the same stream, so stations without them keep their part draws.

@@ -1,8 +1,9 @@
 <?xml version="1.0"?>
 <project version="1" name="estop">
   <description>The emergency stop button of thesis 3.3 on YuMi, the sequence of Table 3.1 in
-  one run: both arms pick at the same time (case, button), the case goes into its pocket and
-  is aligned into its corner, the right arm inserts the button with the tilted peg-in-hole,
+  one run: both arms pick at the same time (case, button); the case, which lies in its tray
+  either way round, has its orientation checked on a grooved plate and is turned round on the
+  way if it lay turned; it goes into its pocket and is aligned into its corner, the right arm inserts the button with the tilted peg-in-hole,
   both arms lift the case on the button and turn it thread up, the left arm picks a nut
   (pushed into place from both sides) and both screw it on with the recovery of Fig. 3.14 and
   the side-force end condition, the right arm turns it back into the intermediate storage;
@@ -22,9 +23,29 @@
           <grip arm="yumi/left" part="yellow_case"/>
           <movel arm="yumi/left" target="case_above" tool="gripper_left" speed="0.15"/>
         </task>
+        <!-- thesis 3.3, Fig. 3.18: the case looks alike either way round but for a peg under one
+             corner, and lies in its tray either way; a guarded slide on the check plate tells
+             which (the skill ends in peg-at-max: the right way round, or peg-at-min: turned) -->
+        <task name="Check orientation" reference_s="2">
+          <movel arm="yumi/left" target="case_over_plate_high" tool="gripper_left" speed="0.3"/>
+          <movel arm="yumi/left" target="case_over_plate" tool="gripper_left" speed="0.2"/>
+          <skill id="orientation" arm="yumi/left" file="skills/check_orientation.xml" sensor="table_ft">
+            <bind frame="f1" to="plate_top"/>
+            <bind tool="tcp" to="gripper_left"/>
+          </skill>
+          <!-- straight up, the peg out of its groove -->
+          <movel arm="yumi/left" target="case_over_plate_high" tool="gripper_left" speed="0.3"/>
+        </task>
         <task name="Put yellow case in fixture, align" reference_s="2">
-          <movel arm="yumi/left" target="case_place_above" tool="gripper_left" speed="0.3"/>
-          <movel arm="yumi/left" target="case_place" tool="gripper_left" speed="0.05"/>
+          <if skill="orientation" ended_in="peg-at-max">
+            <movel arm="yumi/left" target="case_place_above" tool="gripper_left" speed="0.3"/>
+            <movel arm="yumi/left" target="case_place" tool="gripper_left" speed="0.05"/>
+          </if>
+          <!-- turned: the wrist turns it round on the way to the pocket -->
+          <if skill="orientation" ended_in="peg-at-min">
+            <movel arm="yumi/left" target="case_place_turned_above" tool="gripper_left" speed="0.3" rot_speed_deg="180"/>
+            <movel arm="yumi/left" target="case_place_turned" tool="gripper_left" speed="0.05"/>
+          </if>
         </task>
       </sequence>
       <sequence arm="yumi/right">
@@ -42,7 +63,13 @@
         <bind tool="tcp" to="gripper_left"/>
       </skill>
       <release arm="yumi/left"/>
-      <movel arm="yumi/left" target="case_regrasp_above" tool="gripper_left" speed="0.1"/>
+      <!-- straight up from where it let go: over the case's +y half, or (turned) its -y half -->
+      <if skill="orientation" ended_in="peg-at-max">
+        <movel arm="yumi/left" target="case_regrasp_above" tool="gripper_left" speed="0.1"/>
+      </if>
+      <if skill="orientation" ended_in="peg-at-min">
+        <movel arm="yumi/left" target="case_place_turned_above" tool="gripper_left" speed="0.1"/>
+      </if>
     </task>
     <!-- while the right arm inserts the button, the left one pushes the nut into its pick
          place from both sides (thesis Figs. 3.8-3.10); it picks it after the turn -->

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
-<!-- The emergency stop button of thesis 3.3 on YuMi, the whole sequence in one cell. The left
-     arm puts the yellow case in its pocket on the table F/T sensor and aligns it into the
-     pocket's corner; the right arm inserts the red button (tilted peg-in-hole); both arms lift
+<!-- The emergency stop button of thesis 3.3 on YuMi, the whole sequence in one cell. The
+     yellow case lies in its tray either way round; the left arm checks which on a grooved
+     plate on the table F/T sensor (thesis Fig. 3.18), turns it round if need be, puts it in
+     its pocket on the same sensor and aligns it into the pocket's corner; the right arm inserts the red button (tilted peg-in-hole); both arms lift
      the case with the button and turn it thread up; the left arm picks a nut from its slider
      (pushed into place from both sides) and the two arms screw it on (forces estimated from
      the motor torques, thesis 8.3); the right arm turns it back and puts it into the
@@ -29,16 +30,33 @@
   <!-- on the sensor: the case's pocket, 43 x 114 mm inside (1.5 / 2 mm of play: the fingers do
        not centre the case, so it is aligned into the -x/+y corner before the button goes in:
        its centre then at (-1.5, +2) mm); its floor has a 12 mm hole where the button's stem
-       comes through the case -->
+       comes through the case, and a recess at x +10..+21.5, y +44..+57 mm for the case's peg
+       (it goes in the right way round only) -->
   <fixture name="case_fixture" mount="table_ft" material="fixture_mount" xyz="0 0 0" rpy_deg="0 0 0">
     <box size="0.06 0.028 0.005" xyz="0 -0.051 0.0025" rgba="0.6 0.62 0.66 1"/>
-    <box size="0.06 0.090 0.005" xyz="0 0.02 0.0025" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.06 0.069 0.005" xyz="0 0.0095 0.0025" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.04 0.021 0.005" xyz="-0.01 0.0545 0.0025" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.0085 0.021 0.005" xyz="0.02575 0.0545 0.0025" rgba="0.6 0.62 0.66 1"/>
     <box size="0.0225 0.012 0.005" xyz="-0.01875 -0.031 0.0025" rgba="0.6 0.62 0.66 1"/>
     <box size="0.0255 0.012 0.005" xyz="0.01725 -0.031 0.0025" rgba="0.6 0.62 0.66 1"/>
     <box size="0.005 0.124 0.008" xyz="-0.024 0 0.009" rgba="0.5 0.52 0.56 1"/>
     <box size="0.005 0.124 0.008" xyz="0.024 0 0.009" rgba="0.5 0.52 0.56 1"/>
     <box size="0.043 0.005 0.008" xyz="0 -0.0595 0.009" rgba="0.5 0.52 0.56 1"/>
     <box size="0.043 0.005 0.008" xyz="0 0.0595 0.009" rgba="0.5 0.52 0.56 1"/>
+  </fixture>
+
+  <!-- on the same sensor, on a bracket 75 mm to +x of the pocket (clear of the grippers that
+       reach the case in the pocket from -y and +y): the plate of the orientation check
+       (thesis 3.3, Fig. 3.18; as in check-orientation-yumi), 60 x 130 mm, top 10 mm above its
+       frame; grooves 8 mm wide and 4 mm deep at x = +-15 mm under the case's peg's two possible
+       places; the +x one is closed from y = +57 mm, 5 mm beyond the peg of a case set down the
+       right way round -->
+  <fixture name="check_plate" mount="table_ft" material="fixture_mount" xyz="0.075 0 0" rpy_deg="0 0 0">
+    <box size="0.06 0.13 0.006" xyz="0 0 0.003" rgba="0.6 0.62 0.66 1"/>
+    <box size="0.011 0.13 0.004" xyz="-0.0245 0 0.008" rgba="0.5 0.52 0.56 1"/>
+    <box size="0.022 0.13 0.004" xyz="0 0 0.008" rgba="0.5 0.52 0.56 1"/>
+    <box size="0.011 0.13 0.004" xyz="0.0245 0 0.008" rgba="0.5 0.52 0.56 1"/>
+    <box size="0.008 0.008 0.004" xyz="0.015 0.061 0.008" rgba="0.35 0.37 0.42 1"/>
   </fixture>
 
   <!-- on the same sensor, 90 mm nearer the robot: the gray box's pocket (as in
@@ -64,9 +82,13 @@
     <box size="0.006 0.046 0.01" xyz="0.01 0 0.005" rgba="0.2 0.35 0.6 1"/>
     <box size="0.006 0.046 0.01" xyz="-0.01 0 0.005" rgba="0.2 0.35 0.6 1"/>
   </fixture>
+  <!-- the case's tray: two rails under its middle, clear of its peg either way round, and
+       its ends held -->
   <fixture name="case_tray" mount="world" material="abs" xyz="0.34 0.25 0" rpy_deg="0 0 0">
-    <box size="0.03 0.005 0.005" xyz="0 0.058 0.0025" rgba="0.2 0.35 0.6 1"/>
-    <box size="0.03 0.005 0.005" xyz="0 -0.058 0.0025" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.004 0.1 0.004" xyz="0.005 0 0.002" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.004 0.1 0.004" xyz="-0.005 0 0.002" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.036 0.004 0.008" xyz="0 0.058 0.004" rgba="0.2 0.35 0.6 1"/>
+    <box size="0.036 0.004 0.008" xyz="0 -0.058 0.004" rgba="0.2 0.35 0.6 1"/>
   </fixture>
   <!-- the button stands on a 15 mm block, its stem in the block's hole; walls hold its peg -->
   <fixture name="button_tray" mount="world" material="abs" xyz="0.34 -0.25 0" rpy_deg="0 0 0">
@@ -85,10 +107,10 @@
     <box size="0.09 0.004 0.002" xyz="0 -0.0083 0.006" rgba="0.25 0.38 0.6 1"/>
   </fixture>
   <!-- the intermediate storage: a 12 mm plate the case stands on, with a 16 mm slot open to
-       -y for the nut under it -->
+       -y for the nut under it; its +x part ends at y = +40 mm, short of the case's peg -->
   <fixture name="storage" mount="world" material="abs" xyz="0.3 -0.17 0" rpy_deg="0 0 0">
     <box size="0.022 0.13 0.012" xyz="-0.019 0 0.006" rgba="0.55 0.7 0.55 1"/>
-    <box size="0.022 0.13 0.012" xyz="0.019 0 0.006" rgba="0.55 0.7 0.55 1"/>
+    <box size="0.022 0.105 0.012" xyz="0.019 -0.0125 0.006" rgba="0.55 0.7 0.55 1"/>
     <box size="0.016 0.086 0.012" xyz="0 0.022 0.006" rgba="0.55 0.7 0.55 1"/>
   </fixture>
 
@@ -110,8 +132,10 @@
 
   <!-- the yellow case, 40 x 110 x 20 mm, open shell, frame at its centre; a 20.2 mm square
        hole, 15 mm deep, 33 mm to -y of the centre, with a 10 mm opening in its floor for the
-       button's stem -->
-  <part name="yellow_case" mass="0.1" material="abs" xyz="0.34 0.25 0.0101" rpy_deg="0 0 0">
+       button's stem; a peg, 4 x 4 x 3 mm, under the corner at (+15, +50) mm (thesis Fig.
+       3.18). It lies in its tray either way round (flip="z": turned 180 degrees with
+       probability 1/2, drawn after the other parts' poses), on the tray's rails. -->
+  <part name="yellow_case" mass="0.1" material="abs" xyz="0.34 0.25 0.014" rpy_deg="0 0 0">
     <box size="0.04 0.017 0.005" xyz="0 -0.0465 -0.0075" rgba="0.95 0.8 0.1 1"/>
     <box size="0.04 0.083 0.005" xyz="0 0.0135 -0.0075" rgba="0.95 0.8 0.1 1"/>
     <box size="0.015 0.01 0.005" xyz="-0.0125 -0.033 -0.0075" rgba="0.95 0.8 0.1 1"/>
@@ -120,7 +144,8 @@
     <box size="0.0099 0.11 0.015" xyz="0.01505 0 0.0025" rgba="0.95 0.8 0.1 1"/>
     <box size="0.0202 0.0119 0.015" xyz="0 -0.04905 0.0025" rgba="0.95 0.8 0.1 1"/>
     <box size="0.0202 0.0779 0.015" xyz="0 0.01605 0.0025" rgba="0.95 0.8 0.1 1"/>
-    <uncertainty xyz="0.001 0.001 0" rpy_deg="0 0 1"/>
+    <box size="0.004 0.004 0.003" xyz="0.015 0.05 -0.0115" rgba="0.9 0.55 0.05 1"/>
+    <uncertainty xyz="0.001 0.001 0" rpy_deg="0 0 1" flip="z"/>
   </part>
   <!-- the red button, frame at the underside of its flange: a 19.6 mm square peg 14.5 mm long
        (0.3 mm of play in the hole; with the flange on the case it stops 0.5 mm above the
@@ -203,9 +228,18 @@
   <!-- the case: grasp 38 mm to +y of its centre, finger tips 5 mm below its top -->
   <frame name="case_grasp" attached_to="yellow_case" xyz="0 0.038 0.0275" rpy_deg="180 0 0"/>
   <frame name="case_above" attached_to="case_grasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <!-- the orientation check on its plate: the case's centre over the plate's middle, 6 mm
+       above its seat (as in check-orientation-yumi); the check's f1 the plate's top -->
+  <frame name="case_over_plate" attached_to="check_plate" xyz="0 0.038 0.0535" rpy_deg="180 0 0"/>
+  <frame name="case_over_plate_high" attached_to="case_over_plate" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <frame name="plate_top" attached_to="check_plate" xyz="0 0 0.01" rpy_deg="0 0 0"/>
   <frame name="case_in_pocket" attached_to="case_fixture" xyz="0 0 0.016" rpy_deg="0 0 0"/>
   <frame name="case_place" attached_to="case_in_pocket" xyz="0 0.038 0.0275" rpy_deg="180 0 0"/>
   <frame name="case_place_above" attached_to="case_place" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <!-- a case that lay turned is held 38 mm to -y of its middle: the gripper goes round to the
+       other side of the pocket, turned 180 degrees, and the case goes in the right way round -->
+  <frame name="case_place_turned" attached_to="case_in_pocket" xyz="0 -0.038 0.0275" rpy_deg="180 0 180"/>
+  <frame name="case_place_turned_above" attached_to="case_place_turned" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
   <frame name="case_regrasp" attached_to="case_fixture" xyz="0 0.038 0.0425" rpy_deg="180 0 0"/>
   <frame name="case_regrasp_above" attached_to="case_regrasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
   <frame name="pocket_wall" attached_to="case_fixture" xyz="-0.0215 0 0.005" rpy_deg="0 0 0"/>

@@ -720,7 +720,8 @@ TEST(ScrewNutTest, AMissedThreadIsRetriedFromAShiftedPosition) {
 }
 
 TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
-  // Thesis 3.3's sequence in one cell: case into its pocket and aligned, the tilted
+  // Thesis 3.3's sequence in one cell: the case's orientation checked (it lies in its tray
+  // either way round), case into its pocket the right way round and aligned, the tilted
   // insertion, the two-arm lift and turn (the case lies on the button's flange only once
   // turned: lifted by the button alone it would stay behind), nut picking, two-arm screwing
   // with estimated forces, storage; the left arm's tool change at its stand, the gray box into
@@ -729,7 +730,7 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   // from the simulator.
   const Loaded& l = Load("estop");
   RunOptions o;
-  o.seed = 1;
+  o.seed = 9;  // the case lies turned (seeds 1-8 draw it the right way round)
   const RunResult r = RunProject(l.project, l.cell, o);
   ASSERT_TRUE(r.success) << r.outcome;
   ASSERT_EQ(r.criteria.size(), 6u);  // with the finger extensions back in their stand
@@ -775,13 +776,25 @@ TEST(EstopTest, TheWholeButtonIsAssembledInOneRun) {
   const Isometry3* X_WC = FinalPartPose(r, "yellow_case");
   ASSERT_NE(X_WC, nullptr);
   EXPECT_GT(X_WC->linear()(2, 2), 0.99);
+  // seed 9's case lay turned in its tray (its peg, at (+15, +50) mm in the case, to the world's
+  // -y of its centre): the check found it so, and the case ends the right way round (it
+  // went into its pocket turned back, else the button would have missed its hole)
+  Isometry3 X_WC0 = Isometry3::Identity();
+  for (const auto& [name, X] : r.initial_part_poses)
+    if (name == "yellow_case") X_WC0 = X;
+  EXPECT_LT((X_WC0 * Vector3(0.015, 0.05, 0.0)).y(), X_WC0.translation().y());
+  EXPECT_EQ(StepCount(r, "peg-at-min"), 1);
+  EXPECT_EQ(StepCount(r, "movel case_place_turned"), 1);
+  EXPECT_EQ(StepCount(r, "movel case_place"), 0);
+  EXPECT_GT((*X_WC * Vector3(0.015, 0.05, 0.0)).y(), X_WC->translation().y());
   // the task table (thesis Table 3.1): the picks on one arm each, the turn and the screwing
   // on both
   std::map<std::string, std::vector<std::string>> task_arms;
   for (const StepRecord& s : r.steps)
     if (!s.task.empty() && !s.arm.empty()) task_arms[s.task].push_back(s.arm);  // a wait has none
-  ASSERT_EQ(task_arms.size(), 18u);
+  ASSERT_EQ(task_arms.size(), 19u);
   for (const std::string& a : task_arms["Pick red button"]) EXPECT_EQ(a, "yumi/right");
+  for (const std::string& a : task_arms["Check orientation"]) EXPECT_EQ(a, "yumi/left");
   for (const std::string& a : task_arms["Pick nut"]) EXPECT_EQ(a, "yumi/left");
   for (const std::string& a : task_arms["Pick nut: push it into place"]) EXPECT_EQ(a, "yumi/left");
   // the left arm pushes the nut into place while the right one inserts the button

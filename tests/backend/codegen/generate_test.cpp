@@ -77,7 +77,7 @@ TEST(CodegenGenerate, SkillsInTasksAndParallelSequencesAreGeneratedWithTheirBind
   const std::vector<SkillInstance> skills = CollectSkills(p);
   std::vector<std::string> names;
   for (const SkillInstance& s : skills) names.push_back(s.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"align", "peg_in_hole", "lift_turn", "screw_nut",
+  EXPECT_EQ(names, (std::vector<std::string>{"check_orientation", "align", "peg_in_hole", "lift_turn", "screw_nut",
                                              "box_in_fixture", "snapfit"}));
   const SkillInstance& snapfit = skills.back();
   ASSERT_EQ(snapfit.bindings.size(), 2u);
