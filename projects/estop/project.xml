@@ -41,8 +41,9 @@
             <movel arm="yumi/left" target="case_place_above" tool="gripper_left" speed="0.3"/>
             <movel arm="yumi/left" target="case_place" tool="gripper_left" speed="0.05"/>
           </if>
-          <!-- turned: the wrist turns it round on the way to the pocket -->
+          <!-- turned: the wrist turns it round on the way to the pocket, in two quarter turns -->
           <if skill="orientation" ended_in="peg-at-min">
+            <movel arm="yumi/left" target="case_place_half_above" tool="gripper_left" speed="0.3" rot_speed_deg="180"/>
             <movel arm="yumi/left" target="case_place_turned_above" tool="gripper_left" speed="0.3" rot_speed_deg="180"/>
             <movel arm="yumi/left" target="case_place_turned" tool="gripper_left" speed="0.05"/>
           </if>
@@ -67,8 +68,11 @@
       <if skill="orientation" ended_in="peg-at-max">
         <movel arm="yumi/left" target="case_regrasp_above" tool="gripper_left" speed="0.1"/>
       </if>
+      <!-- and from the turned case's side back round over it, where the pushes start from -->
       <if skill="orientation" ended_in="peg-at-min">
         <movel arm="yumi/left" target="case_place_turned_above" tool="gripper_left" speed="0.1"/>
+        <movel arm="yumi/left" target="case_place_half_above" tool="gripper_left" speed="0.3" rot_speed_deg="180"/>
+        <movel arm="yumi/left" target="case_regrasp_above" tool="gripper_left" speed="0.3" rot_speed_deg="180"/>
       </if>
     </task>
     <!-- while the right arm inserts the button, the left one pushes the nut into its pick

@@ -240,6 +240,11 @@
        other side of the pocket, turned 180 degrees, and the case goes in the right way round -->
   <frame name="case_place_turned" attached_to="case_in_pocket" xyz="0 -0.038 0.0275" rpy_deg="180 0 180"/>
   <frame name="case_place_turned_above" attached_to="case_place_turned" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
+  <!-- half way round: a quarter turn about -z, through which the wrist turns both ways, so
+       that no move turns exactly 180 degrees (which way it went would be the solver's choice,
+       and the way about +z runs into joint 7's limit) -->
+  <frame name="case_place_half" attached_to="case_in_pocket" xyz="0.038 0 0.0275" rpy_deg="180 0 -90"/>
+  <frame name="case_place_half_above" attached_to="case_place_half" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
   <frame name="case_regrasp" attached_to="case_fixture" xyz="0 0.038 0.0425" rpy_deg="180 0 0"/>
   <frame name="case_regrasp_above" attached_to="case_regrasp" xyz="0 0 -0.05" rpy_deg="0 0 0"/>
   <frame name="pocket_wall" attached_to="case_fixture" xyz="-0.0215 0 0.005" rpy_deg="0 0 0"/>
