@@ -188,7 +188,7 @@ class Writer {
 
   std::string BoundTo(const SkillInstance* si, bool tool, const std::string& id) const {
     if (si == nullptr) return "";
-    for (const Binding& b : si->bindings)
+    for (const Binding& b : si->bindings())
       if (b.is_tool == tool && b.id == id) return b.to;
     return "";
   }

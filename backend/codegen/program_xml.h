@@ -34,8 +34,9 @@
 //     <handover n from="external" to="native" arms/>            after it
 //   </program>
 //
-// Every instruction inside the project's <if>s carries if="<skill id>=<state> ...": it runs
-// only when each of those skills ended in that state.
+// Every instruction inside the project's <if>s (a <parallel>, a skill's <handover>s too)
+// carries if="<skill id>=<state> ...": it runs only when each of those skills ended in that
+// state.
 //
 // Units: metres, seconds, newtons, radians inside <skill> (each value's unit attribute says
 // which); movej speed is the fraction of the joint speed limits, movel speed m/s. Quaternions

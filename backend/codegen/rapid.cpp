@@ -188,6 +188,8 @@ class ModuleWriter {
       for (int k = 1; k <= syncs; ++k) o << "  VAR syncident sync" << k << ";\n";
     }
     o << "\n  PROC main()\n    ConfJ\\Off;\n    ConfL\\Off;\n";
+    // a PERS keeps its value between cycles: the skill's own task clears it first
+    for (const std::string& e : resets_) o << "    " << e << " := \"\";\n";
     for (const std::string& l : body_) o << "    " << l << "\n";
     o << "  ENDPROC\n";
     for (const std::string& s : procs_) o << "\n" << s;
@@ -210,9 +212,9 @@ class ModuleWriter {
     if (!open_.empty()) {
       for (size_t k = open_at_; k < body_.size(); ++k) body_[k] = "  " + body_[k];
       body_.push_back("ENDIF");
+      override_ = -1;  // a VelSet inside it may or may not have run
     }
     open_ = c;
-    override_ = -1;  // VelSet may or may not have run inside the IF
     if (c.empty()) return;
     std::string test;
     for (const RunCondition& k : c) {
@@ -343,6 +345,7 @@ class ModuleWriter {
         if (!in.id.empty()) {
           body_.push_back("! the external controller leaves the state the skill ended in in " + EndVar(in.id));
           ends_.insert(EndVar(in.id));
+          if (in.arm == arm_) resets_.insert(EndVar(in.id));
         }
         const bool second = in.arm2 == arm_;
         std::ostringstream s;
@@ -379,6 +382,7 @@ class ModuleWriter {
   std::vector<RunCondition> open_;  // of the IF being written (empty: none)
   size_t open_at_ = 0;              // its first line in body_
   std::set<std::string> ends_;      // end-state variables the module uses
+  std::set<std::string> resets_;    // those of the skills this task runs (its arm is `arm`)
   int joint_targets_ = 0;
 };
 

@@ -20,7 +20,6 @@ std::vector<SkillInstance> CollectSkills(const Project& project) {
       s.instruction = &in;
       const int n = ++seen[in.skill->name];
       s.name = n == 1 ? in.skill->name : in.skill->name + "_" + std::to_string(n);
-      s.bindings = in.bindings;
       out.push_back(std::move(s));
     }
   };

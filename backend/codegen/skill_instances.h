@@ -15,7 +15,7 @@ using Binding = SkillBinding;
 struct SkillInstance {
   const Instruction* instruction = nullptr;  // kind kSkill, in the project's program
   std::string name;       // unique in the project: the machine's name, "_2", "_3" on repeats
-  std::vector<Binding> bindings;
+  const std::vector<Binding>& bindings() const { return instruction->bindings; }
 };
 
 // Every kSkill instruction in program order, those in parallel blocks' sequences (and in

@@ -1,6 +1,7 @@
 #include "backend/skills/program.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -174,7 +175,13 @@ Project LoadProject(const std::string& path_in) {
       e.AllowAttributes({"arm", "arm2", "file", "sensor", "grasp_truth", "id"});
       e.AllowChildren({"bind"});
       in.kind = Instruction::Kind::kSkill;
-      in.id = e.String("id", "");
+      if (e.Has("id")) {
+        // a name in RAPID too (end_<id>, 32 characters, case-blind) and in program.xml's if=
+        in.id = e.String("id");
+        bool ok = !in.id.empty() && in.id.size() <= 28 && std::isalpha(static_cast<unsigned char>(in.id[0]));
+        for (char c : in.id) ok &= std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+        if (!ok) e.Fail("@id", "'" + in.id + "' is no id: a letter, then letters, digits or _, at most 28");
+      }
       in.arm = e.String("arm");
       CheckArm(S, e, in.arm);
       in.sensor = e.String("sensor");
@@ -286,7 +293,11 @@ Project LoadProject(const std::string& path_in) {
   // Skills with an id: where each was given (ids are unique in the program), and which an
   // <if> may name: those before it, outside parallel blocks or earlier in its own sequence
   // (another arm's sequence may not have run its skill yet).
-  std::map<std::string, int> id_line;
+  std::map<std::string, int> id_line;  // by the id in lower case: unique ignoring case, as RAPID names are
+  auto lower = [](std::string id) {
+    for (char& c : id) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return id;
+  };
   std::map<std::string, const StateMachine*> visible;
   struct Context {
     std::string task;
@@ -309,8 +320,8 @@ Project LoadProject(const std::string& path_in) {
       RunCondition rc{e.String("skill"), e.String("ended_in")};
       const auto it = visible.find(rc.skill_id);
       if (it == visible.end())
-        e.Fail("@skill", id_line.count(rc.skill_id)
-                             ? "skill '" + rc.skill_id + "' (line " + std::to_string(id_line[rc.skill_id]) +
+        e.Fail("@skill", id_line.count(lower(rc.skill_id))
+                             ? "skill '" + rc.skill_id + "' (line " + std::to_string(id_line[lower(rc.skill_id)]) +
                                    ") runs in another arm's sequence of this parallel block: it may not have ended here"
                              : "no skill with id '" + rc.skill_id + "' runs before this <if>");
       const StateMachine& sm = *it->second;
@@ -335,9 +346,10 @@ Project LoadProject(const std::string& path_in) {
           e.Fail("@arm2", "a two-arm skill cannot run in one arm's sequence");
       }
       if (!in.id.empty()) {
-        if (id_line.count(in.id))
-          e.Fail("@id", "skill id '" + in.id + "' is already given at line " + std::to_string(id_line[in.id]));
-        id_line[in.id] = in.line;
+        const std::string key = lower(in.id);
+        if (id_line.count(key))
+          e.Fail("@id", "skill id '" + in.id + "' is already given at line " + std::to_string(id_line[key]));
+        id_line[key] = in.line;
         visible[in.id] = in.skill.get();
       }
       in.task = ctx.task;

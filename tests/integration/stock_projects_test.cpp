@@ -294,8 +294,8 @@ TEST(ShieldcanTest, TrialsSucceedMostlyAndFailTheThesisWays) {
 }
 
 
-// A copy of stock project `project` in a temporary folder, each `from` in its project.xml
-// replaced by its `to`.
+// A copy of stock project `project` in a temporary folder, the first `from` in its
+// project.xml replaced by its `to`, one edit after the other.
 std::string ModifiedProject(const std::string& project,
                             const std::vector<std::pair<std::string, std::string>>& edits) {
   namespace fs = std::filesystem;
@@ -526,6 +526,19 @@ TEST(ParallelProgramTest, BadSequencesNameFileLineAndField) {
   const std::string unnamed = LoadError("<grip arm=\"yumi/right\" part=\"long_box\"/>",
                                         "<task><grip arm=\"yumi/right\" part=\"long_box\"/></task>");
   EXPECT_NE(unnamed.find("task/@name"), std::string::npos) << unnamed;
+  // nor through a parallel block: a sequence of a parallel block inside a task has no tasks
+  std::string in_task;
+  try {
+    LoadProject(ModifiedProject("dual-arm-lift-yumi",
+                                {{"<parallel>", "<task name=\"outer\"><parallel>"},
+                                 {"</parallel>", "</parallel></task>"},
+                                 {"<grip arm=\"yumi/right\" part=\"long_box\"/>",
+                                  "<task name=\"inner\"><grip arm=\"yumi/right\" part=\"long_box\"/></task>"}}));
+  } catch (const InputError& e) {
+    in_task = e.what();
+  }
+  EXPECT_NE(in_task.find("project/program/task[outer]/parallel/sequence/task: unknown element"), std::string::npos)
+      << in_task;
 }
 
 
@@ -922,6 +935,25 @@ TEST(ProgramIfTest, BadConditionsNameFileLineAndField) {
       "<bind frame=\"f1\" to=\"plate_top\"/><bind tool=\"tcp\" to=\"gripper_left\"/></skill>";
   const std::string twice = LoadError("<release arm=\"yumi/left\"/>", skill + "<release arm=\"yumi/left\"/>", co);
   EXPECT_NE(twice.find("skill/@id: skill id 'orientation' is already given at line 17"), std::string::npos) << twice;
+  const std::string upper = LoadError("<release arm=\"yumi/left\"/>",
+                                      std::string(skill).replace(skill.find("orientation"), 11, "Orientation") +
+                                          "<release arm=\"yumi/left\"/>", co);
+  EXPECT_NE(upper.find("skill id 'Orientation' is already given at line 17"), std::string::npos) << upper;
+  for (const char* bad : {"", "2nd", "a-b", "a b"}) {
+    const std::string e = LoadError("<skill id=\"orientation\"", std::string("<skill id=\"") + bad + "\"", co);
+    EXPECT_NE(e.find("skill/@id: '" + std::string(bad) + "' is no id: a letter, then letters, digits or _, at most 28"),
+              std::string::npos) << e;
+  }
+  // nested <if>s: both must hold (here the same one twice, which does)
+  const Project nested = LoadProject(ModifiedProject(
+      co, {{"<movel arm=\"yumi/left\" target=\"case_back_on_plate\"",
+            "<if skill=\"orientation\" ended_in=\"peg-at-max\"><wait duration=\"0.1\"/></if>"
+            "<movel arm=\"yumi/left\" target=\"case_back_on_plate\""}}));
+  const Instruction* inner = nullptr;
+  for (const Instruction& in : nested.program)
+    if (in.kind == Instruction::Kind::kWait) inner = &in;
+  ASSERT_NE(inner, nullptr);
+  EXPECT_EQ(inner->conditions.size(), 2u);
   const std::string other_arm = LoadError(
       "<release arm=\"yumi/left\"/>",
       "<parallel><sequence arm=\"yumi/left\">" + std::string(skill).replace(skill.find("orientation"), 11, "again") +

@@ -80,13 +80,13 @@ TEST(CodegenGenerate, SkillsInTasksAndParallelSequencesAreGeneratedWithTheirBind
   EXPECT_EQ(names, (std::vector<std::string>{"check_orientation", "align", "peg_in_hole", "lift_turn", "screw_nut",
                                              "box_in_fixture", "snapfit"}));
   const SkillInstance& snapfit = skills.back();
-  ASSERT_EQ(snapfit.bindings.size(), 2u);
-  EXPECT_FALSE(snapfit.bindings[0].is_tool);
-  EXPECT_EQ(snapfit.bindings[0].id, "f1");
-  EXPECT_EQ(snapfit.bindings[0].to, "slot_f1");
-  EXPECT_TRUE(snapfit.bindings[1].is_tool);
-  EXPECT_EQ(snapfit.bindings[1].to, "switch_tip_long");
-  for (const SkillInstance& s : skills) EXPECT_FALSE(s.bindings.empty()) << s.name;
+  ASSERT_EQ(snapfit.bindings().size(), 2u);
+  EXPECT_FALSE(snapfit.bindings()[0].is_tool);
+  EXPECT_EQ(snapfit.bindings()[0].id, "f1");
+  EXPECT_EQ(snapfit.bindings()[0].to, "slot_f1");
+  EXPECT_TRUE(snapfit.bindings()[1].is_tool);
+  EXPECT_EQ(snapfit.bindings()[1].to, "switch_tip_long");
+  for (const SkillInstance& s : skills) EXPECT_FALSE(s.bindings().empty()) << s.name;
   const std::vector<GeneratedFile> files = GenerateCode(p);
   for (const std::string& n : names)
     EXPECT_NE(test::FindFile(files, "skills/" + n + ".scxml"), nullptr) << n;

@@ -159,11 +159,27 @@ TEST(CodegenRapid, AnIfOnASkillsEndStateIsAnIfOnItsEndVariable) {
   EXPECT_NE(l.find("      MoveL p_case_turned_on_plate, v50_r60, fine, t_gripper_left\\WObj:=wobj_check_plate;"),
             std::string::npos) << l;
   // the release after them runs either way: outside both
-  EXPECT_LT(l.rfind("ENDIF"), l.rfind("SetDO do_grip_"));
+  ASSERT_NE(l.rfind("g_GripOut"), std::string::npos);
+  EXPECT_LT(l.rfind("ENDIF"), l.rfind("g_GripOut"));
+  // a PERS keeps its value between cycles: the skill's task clears it first thing
+  EXPECT_NE(l.find("    ConfL\\Off;\n    end_orientation := \"\";\n"), std::string::npos) << l;
   // a VelSet inside an IF may not have run: the first move after one sets the speed again
   EXPECT_EQ(Count(l, "\n    IF "), 2);
   EXPECT_NE(l.find("    ENDIF\n    ! project.xml:32 release\n    g_GripOut;\n    ! project.xml:33 movel retract_left\n"
                    "    VelSet 100, 5000;\n"), std::string::npos) << l;
+}
+
+TEST(CodegenRapid, AnIfAtTheEndOfAParallelSequenceClosesBeforeTheSyncPoint) {
+  // the estop's left arm: the put-down into the pocket, one way or the other, ends its
+  // sequence of the first parallel block; the other task does not clear the left arm's end
+  // variable, it only reads it
+  const Project p = LoadProject(test::StockProject("estop"));
+  const std::vector<RapidModule> m = WriteRapidModules(p, CollectSkills(p));
+  ASSERT_EQ(m.size(), 2u);
+  const std::string& l = m[0].text;
+  EXPECT_NE(l.find("    ENDIF\n    WaitSyncTask sync2, task_list;"), std::string::npos) << l;
+  EXPECT_EQ(Count(l, "\n    end_orientation := \"\";\n"), 1) << l;
+  EXPECT_EQ(Count(m[1].text, "end_orientation"), 0) << m[1].text;  // the right arm has no <if> on it
 }
 
 }  // namespace
