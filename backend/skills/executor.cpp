@@ -914,34 +914,28 @@ RunResult Run::Execute() {
   // Part poses drawn from their uncertainty with the run's seed (separate stream).
   std::mt19937_64 part_rng(o_.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // One pose offset drawn uniformly in [-a, a] per axis (in the order the draws always had).
+  auto draw = [&](const PoseUncertaintySpec& un) {
+    const Vector3 dp(u(part_rng) * un.xyz.x(), u(part_rng) * un.xyz.y(), u(part_rng) * un.xyz.z());
+    const Vector3 dr(u(part_rng) * un.rpy.x(), u(part_rng) * un.rpy.y(), u(part_rng) * un.rpy.z());
+    return XyzRpy(dp, dr);
+  };
+  const std::vector<PartSpec>& parts = p_.station.spec.parts;
   std::vector<Isometry3> X_WP;
-  for (const PartSpec& part : p_.station.spec.parts) {
-    X_WP.push_back(part.X_WP);
-    if (!o_.randomize_parts) continue;
-    const Vector3 dp(u(part_rng) * part.uncertainty.xyz.x(), u(part_rng) * part.uncertainty.xyz.y(),
-                     u(part_rng) * part.uncertainty.xyz.z());
-    const Vector3 dr(u(part_rng) * part.uncertainty.rpy.x(), u(part_rng) * part.uncertainty.rpy.y(),
-                     u(part_rng) * part.uncertainty.rpy.z());
-    X_WP.back() = part.X_WP * XyzRpy(dp, dr);
-  }
+  for (const PartSpec& part : parts)
+    X_WP.push_back(o_.randomize_parts ? part.X_WP * draw(part.uncertainty) : part.X_WP);
   // Either way round: drawn after every part's pose, only for the parts that may be, so
   // the other draws stay what they were without it.
-  for (size_t i = 0; i < X_WP.size(); ++i)
-    if (o_.randomize_parts && p_.station.spec.parts[i].uncertainty.flip_z && u(part_rng) < 0.0)
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (o_.randomize_parts && parts[i].uncertainty.flip_z && u(part_rng) < 0.0)
       X_WP[i] = X_WP[i] * Isometry3(Eigen::AngleAxisd(M_PI, Vector3::UnitZ()));
-  for (size_t i = 0; i < X_WP.size(); ++i) {
-    data_.SetPartPose(p_.station.spec.parts[i].name, X_WP[i]);
-    result_.initial_part_poses.emplace_back(p_.station.spec.parts[i].name, X_WP[i]);
+    data_.SetPartPose(parts[i].name, X_WP[i]);
+    result_.initial_part_poses.emplace_back(parts[i].name, X_WP[i]);
   }
   // Fixtures with a pose uncertainty (e.g. a box clamped in a fixture) are drawn after the
   // parts, from the same stream, so stations without them keep their part draws.
-  for (const FixtureSpec& f : p_.station.spec.fixtures) {
-    if (!o_.randomize_parts || !f.uncertainty.Any()) continue;
-    const PoseUncertaintySpec& un = f.uncertainty;
-    const Vector3 dp(u(part_rng) * un.xyz.x(), u(part_rng) * un.xyz.y(), u(part_rng) * un.xyz.z());
-    const Vector3 dr(u(part_rng) * un.rpy.x(), u(part_rng) * un.rpy.y(), u(part_rng) * un.rpy.z());
-    data_.OffsetFixture(f.name, XyzRpy(dp, dr));
-  }
+  for (const FixtureSpec& f : p_.station.spec.fixtures)
+    if (o_.randomize_parts && f.uncertainty.Any()) data_.OffsetFixture(f.name, draw(f.uncertainty));
   for (const Instruction& in : p_.program) {
     if (in.kind == Instruction::Kind::kParallel) {
       log_arm_ = ArmIndex(in.branches.front().front().arm);
