@@ -568,6 +568,27 @@ TEST(PegInHoleTest, TiltedApproachTurnsBackToUprightTowardTheTargetQuaternion) {
   EXPECT_LT(r.criteria.at(0).position_error, 5e-4);  // at the bottom of the hole
 }
 
+// Version 3 holds x on the hole's centre line (f1 x = 0) while the tilted button slides in y:
+// the native move to the start leaves it a few tenths of a millimetre off, against 0.3 mm of
+// play. Measured on seeds 1, 3, 5 (the arm's own measurement, f1): 0.06-0.07 mm mean |x| in the
+// y-search; version 2, which held x where the move had left it, 0.11-0.13 mm.
+TEST(PegInHoleTest, XStaysOnTheHolesCentreLineThroughTheSearch) {
+  const Project p = LoadProject(kProjects + "peg-in-hole-yumi");
+  const auto cell = SimCell::Create(p.station);
+  for (uint64_t seed : {1, 3, 5}) {
+    RunOptions o;
+    o.seed = seed;
+    const RunResult r = RunProject(p, cell, o);
+    ASSERT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
+    double sum = 0.0;
+    int n = 0;
+    for (const RunSample& s : r.samples)
+      if (s.step >= 0 && r.steps[s.step].name == "y-search") sum += std::abs(s.y[0]), ++n;
+    ASSERT_GT(n, 10) << "seed " << seed;
+    EXPECT_LT(sum / n, 0.095e-3) << "seed " << seed;
+  }
+}
+
 // A contact force short of the bottom (here a hole 5 mm deep, not 15) fails the skill in its
 // insert state with the reason (version 1 went on as if the button were in).
 TEST(PegInHoleTest, AContactShortOfTheBottomFailsTheSkillThere) {

@@ -95,5 +95,24 @@ TEST(CodegenGenerate, SkillsInTasksAndParallelSequencesAreGeneratedWithTheirBind
   EXPECT_NE(program.find("bound_to=\"switch_tip_long\""), std::string::npos);
 }
 
+// program.xml: the skill an <if> names carries its id, and each instruction inside the <if>
+// carries if="<id>=<state>"; those outside carry none.
+TEST(CodegenGenerate, ProgramXmlMarksTheInstructionsOfAnIf) {
+  const Project p = LoadProject(test::StockProject("check-orientation-yumi"));
+  const std::vector<GeneratedFile> files = GenerateCode(p);
+  const std::string& x = test::FindFile(files, "program.xml")->content;
+  EXPECT_NE(x.find("name=\"check_orientation\" id=\"orientation\""), std::string::npos) << x;
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (size_t at = x.find(what); at != std::string::npos; at = x.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("if=\"orientation=peg-at-max\""), 2);  // lift, set back
+  EXPECT_EQ(count("if=\"orientation=peg-at-min\""), 3);  // lift, turn, set down
+  EXPECT_NE(x.find("target=\"case_turned_on_plate\""), std::string::npos);
+  EXPECT_EQ(x.find("if=\"orientation=peg-at-min\" target=\"retract_left\""), std::string::npos);
+  EXPECT_EQ(x.find("line=\"33\" arm=\"yumi/left\" if="), std::string::npos);  // the retract after both
+}
+
 }  // namespace
 }  // namespace fc::codegen
